@@ -1,0 +1,17 @@
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.12 CONFIG REQUIRED)
+
+pybind11_add_module(hapf_cpp
+  src/module.cpp
+  src/bind_grid.cpp
+  src/bind_distance_transform.cpp
+  src/bind_fields.cpp
+  src/bind_paper_maps.cpp
+)
+target_include_directories(hapf_cpp PRIVATE src)
+target_link_libraries(hapf_cpp PRIVATE hapf::core)
+target_compile_definitions(hapf_cpp PRIVATE HAPF_VERSION="${PROJECT_VERSION}")
+
+# Installed top-level, beside its type stub, so that `import hapf_cpp` works.
+install(TARGETS hapf_cpp LIBRARY DESTINATION .)
+install(FILES hapf_cpp.pyi DESTINATION .)

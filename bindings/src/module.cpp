@@ -1,0 +1,22 @@
+// hapf_cpp: the compiled core of hapf. Converts and forwards only.
+#include <pybind11/pybind11.h>
+
+namespace py = pybind11;
+
+namespace hapf::py_bind {
+void bind_grid(py::module_& m);
+void bind_distance_transform(py::module_& m);
+void bind_fields(py::module_& m);
+void bind_paper_maps(py::module_& m);
+}  // namespace hapf::py_bind
+
+PYBIND11_MODULE(hapf_cpp, m) {
+  m.doc() =
+      "Compiled core of hapf: grid maps, the exact Euclidean distance transform and the "
+      "artificial potential fields. Cells are (row, col), arrays row-major, distances in cells.";
+  m.attr("__version__") = HAPF_VERSION;
+  hapf::py_bind::bind_grid(m);
+  hapf::py_bind::bind_distance_transform(m);
+  hapf::py_bind::bind_fields(m);
+  hapf::py_bind::bind_paper_maps(m);
+}

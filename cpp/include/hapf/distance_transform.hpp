@@ -1,0 +1,19 @@
+// Exact Euclidean distance transform of an occupancy grid.
+//
+// Reference: P. F. Felzenszwalb and D. P. Huttenlocher, "Distance Transforms of
+// Sampled Functions", Theory of Computing 8(19):415-428, 2012. The squared
+// distance is separable: a 1-D pass along each column, then the lower envelope of
+// parabolas along each row. Both passes are linear, so the transform is O(rows * cols).
+#pragma once
+
+#include "hapf/grid.hpp"
+
+namespace hapf {
+
+/// Distance in cells from each cell centre to the nearest obstacle centre; 0 on obstacles, +inf everywhere without obstacles.
+FieldArray distance_transform(OccupancyView occupancy);
+
+/// The same transform written into `out`, which must have the occupancy's shape.
+void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out);
+
+}  // namespace hapf

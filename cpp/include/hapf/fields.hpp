@@ -1,0 +1,60 @@
+// Artificial potential fields on a grid (the paper's section 3.1).
+//
+// References: O. Khatib, "Real-time obstacle avoidance for manipulators and mobile
+// robots", IJRR 5(1), 1986; ../shared/paper/hybrid-apf-paper.md, section 3.1:
+//   U_att(x) = 1/2 xi ||x - x_goal||^2                        (cells)
+//   U_rep(x) = 1/2 eta (1/rho(x) - 1/rho0)^2  if rho(x) <= rho0, else 0
+//   U(x)     = U_att(x) + U_rep(x)
+// with rho(x) = d(x) / distance_scale + distance_offset and d(x) the Euclidean
+// distance in cells from x to the nearest obstacle (distance_transform.hpp).
+#pragma once
+
+#include "hapf/grid.hpp"
+
+namespace hapf {
+
+/// Gains and the obstacle-distance mapping of the potential fields.
+struct FieldParams {
+  double attractive_gain = 0.0025;   ///< xi: steepness of the attractive bowl (per cell^2).
+  double repulsive_gain = 1000.0;    ///< eta: strength of the repulsive barrier.
+  double influence_distance = 20.0;  ///< rho0: beyond this rho, obstacles do not repel.
+  double distance_scale = 1.0;       ///< rho = d / distance_scale + distance_offset.
+  double distance_offset = 0.0;      ///< Added to the scaled distance; 0 makes obstacle cells +inf.
+
+  /// The paper's Table 1 (APF): rho0 2, eta 450, xi 0.0025, on rho = d / 100 + 1.
+  static FieldParams paper_table1();
+  /// The paper's Table 2 (hybrid): rho0 20, eta 1000, xi 0.0025, on rho = d (cells).
+  static FieldParams paper_table2();
+
+  /// Throws std::invalid_argument naming the first parameter out of range.
+  void validate() const;
+
+  /// rho for an obstacle distance d in cells.
+  double rho(double distance) const { return distance / distance_scale + distance_offset; }
+};
+
+/// The fields of one map and goal, each grid-shaped.
+struct Fields {
+  FieldArray distance;      ///< Euclidean distance to the nearest obstacle, in cells.
+  FieldArray attractive;    ///< U_att.
+  FieldArray repulsive;     ///< U_rep; +inf where rho is 0.
+  FieldArray total;         ///< U = U_att + U_rep.
+  FieldArray gradient_row;  ///< dU/drow, as numpy.gradient computes it.
+  FieldArray gradient_col;  ///< dU/dcol, as numpy.gradient computes it.
+  Cell goal;                ///< The goal the attractive field pulls to.
+  FieldParams params;       ///< The parameters the fields were built with.
+};
+
+/// U_rep for an obstacle distance d in cells.
+double repulsive_potential(double distance, const FieldParams& params);
+
+/// Distance transform, fields and gradient for `goal`; throws on bad parameters or a goal off the grid.
+Fields compute_fields(OccupancyView occupancy, const Cell& goal, const FieldParams& params = {});
+
+/// The fields for a distance transform that is already known (`distance` is moved in).
+Fields fields_from_distance(FieldArray distance, const Cell& goal, const FieldParams& params = {});
+
+/// Gradient of `field` along rows and columns: central differences inside, one-sided at the border, 0 along an axis of length 1.
+void gradient(FieldView field, Eigen::Ref<FieldArray> d_row, Eigen::Ref<FieldArray> d_col);
+
+}  // namespace hapf

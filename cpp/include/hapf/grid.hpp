@@ -1,0 +1,96 @@
+// Grid maps and the one grid convention of hapf.
+//
+// Convention (stated once, used everywhere): arrays are row-major; a cell is
+// addressed (row, col) with row 0 the first row of the array; distances are in
+// cells unless a name says metres. World coordinates put x along columns and y
+// along rows: the centre of cell (row, col) is
+//   (x, y) = (origin_x + (col + 0.5) * resolution, origin_y + (row + 0.5) * resolution).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace hapf {
+
+using Index = Eigen::Index;
+
+/// Occupancy array: row-major, nonzero = obstacle.
+using OccupancyArray = Eigen::Array<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+/// Scalar field over a grid (distances, potentials, gradients), row-major.
+using FieldArray = Eigen::Array<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+/// Read-only, zero-copy view of a contiguous row-major occupancy array.
+using OccupancyView = Eigen::Ref<const OccupancyArray>;
+/// Read-only, zero-copy view of a contiguous row-major field.
+using FieldView = Eigen::Ref<const FieldArray>;
+
+/// A grid cell addressed (row, col).
+struct Cell {
+  Index row = 0;  ///< Row index, 0 = first array row.
+  Index col = 0;  ///< Column index, 0 = first array column.
+  /// Cells are equal when both indices are.
+  friend bool operator==(const Cell& a, const Cell& b) { return a.row == b.row && a.col == b.col; }
+  /// Negation of ==.
+  friend bool operator!=(const Cell& a, const Cell& b) { return !(a == b); }
+};
+
+/// A point in world coordinates (metres): x along columns, y along rows.
+struct WorldPoint {
+  double x = 0.0;  ///< Metres along the column axis.
+  double y = 0.0;  ///< Metres along the row axis.
+};
+
+/// True when `cell` lies on a rows x cols grid.
+inline bool in_bounds(Index rows, Index cols, const Cell& cell) {
+  return cell.row >= 0 && cell.row < rows && cell.col >= 0 && cell.col < cols;
+}
+
+/// Throws std::out_of_range naming `what` unless `cell` lies on a rows x cols grid.
+void require_in_bounds(Index rows, Index cols, const Cell& cell, const char* what);
+
+/// Throws std::invalid_argument naming `what` when the array has no cells.
+void require_non_empty(Index rows, Index cols, const char* what);
+
+/// An occupancy grid with its placement in the world.
+class GridMap {
+ public:
+  /// Takes the occupancy (nonzero = obstacle, stored as 0/1); resolution in metres per cell.
+  explicit GridMap(OccupancyArray occupancy, double resolution = 1.0, double origin_x = 0.0,
+                   double origin_y = 0.0);
+
+  /// Number of rows.
+  Index rows() const { return occupancy_.rows(); }
+  /// Number of columns.
+  Index cols() const { return occupancy_.cols(); }
+  /// Number of cells.
+  Index size() const { return occupancy_.size(); }
+  /// The occupancy, 0 = free and 1 = obstacle.
+  const OccupancyArray& occupancy() const { return occupancy_; }
+  /// Metres per cell.
+  double resolution() const { return resolution_; }
+  /// World x of the grid's corner at (row, col) = (0, 0).
+  double origin_x() const { return origin_x_; }
+  /// World y of the grid's corner at (row, col) = (0, 0).
+  double origin_y() const { return origin_y_; }
+
+  /// True when the cell lies on the grid.
+  bool in_bounds(const Cell& cell) const { return hapf::in_bounds(rows(), cols(), cell); }
+  /// True when the cell lies on the grid and is not an obstacle.
+  bool is_free(const Cell& cell) const {
+    return in_bounds(cell) && occupancy_(cell.row, cell.col) == 0;
+  }
+  /// Number of free cells.
+  Index free_count() const;
+
+  /// Centre of a cell in world coordinates; throws std::out_of_range off the grid.
+  WorldPoint cell_to_world(const Cell& cell) const;
+  /// Cell containing a world point; throws std::out_of_range off the grid, invalid_argument on NaN.
+  Cell world_to_cell(const WorldPoint& point) const;
+
+ private:
+  OccupancyArray occupancy_;
+  double resolution_;
+  double origin_x_;
+  double origin_y_;
+};
+
+}  // namespace hapf

@@ -1,0 +1,144 @@
+#include "hapf/fields.hpp"
+
+#include "hapf/distance_transform.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace hapf {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void require(bool ok, const char* name, const char* rule, double value) {
+  if (!ok) {
+    std::ostringstream msg;
+    msg << name << " must be " << rule << ", got " << value;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+}  // namespace
+
+FieldParams FieldParams::paper_table1() {
+  FieldParams p;
+  p.attractive_gain = 0.0025;
+  p.repulsive_gain = 450.0;
+  p.influence_distance = 2.0;
+  // The classic grid setting behind Table 1: rho = d / 100 + 1, so rho0 = 2 reaches 100 cells.
+  p.distance_scale = 100.0;
+  p.distance_offset = 1.0;
+  return p;
+}
+
+FieldParams FieldParams::paper_table2() {
+  FieldParams p;
+  p.attractive_gain = 0.0025;
+  p.repulsive_gain = 1000.0;
+  // Why rho = d in cells: Table 2 calls d0 the "repulsive potential impact". Read in
+  // cells, 20 is a safety margin of 20 cells. On Table 1's mapping (d / 100 + 1) it
+  // would reach 1900 cells, beyond every map edge, and would no longer be a margin.
+  p.influence_distance = 20.0;
+  p.distance_scale = 1.0;
+  p.distance_offset = 0.0;
+  return p;
+}
+
+void FieldParams::validate() const {
+  // Written as !(x >= 0) etc. so that NaN fails every check.
+  require(std::isfinite(attractive_gain) && attractive_gain >= 0.0, "attractive_gain",
+          "finite and >= 0", attractive_gain);
+  require(std::isfinite(repulsive_gain) && repulsive_gain >= 0.0, "repulsive_gain",
+          "finite and >= 0", repulsive_gain);
+  require(influence_distance > 0.0, "influence_distance", "> 0 (or +inf)", influence_distance);
+  require(std::isfinite(distance_scale) && distance_scale > 0.0, "distance_scale",
+          "finite and > 0", distance_scale);
+  require(std::isfinite(distance_offset) && distance_offset >= 0.0, "distance_offset",
+          "finite and >= 0", distance_offset);
+}
+
+double repulsive_potential(double distance, const FieldParams& params) {
+  const double rho = params.rho(distance);
+  if (rho > params.influence_distance) return 0.0;
+  if (rho == 0.0) return kInf;  // On an obstacle with offset 0: the barrier is infinite.
+  const double excess = 1.0 / rho - 1.0 / params.influence_distance;
+  return 0.5 * params.repulsive_gain * excess * excess;
+}
+
+void gradient(FieldView field, Eigen::Ref<FieldArray> d_row, Eigen::Ref<FieldArray> d_col) {
+  const Index rows = field.rows();
+  const Index cols = field.cols();
+  if (d_row.rows() != rows || d_row.cols() != cols || d_col.rows() != rows ||
+      d_col.cols() != cols) {
+    throw std::invalid_argument("gradient: output shape differs from field shape");
+  }
+  // The same operations in the same order as numpy.gradient (edge_order=1), so the
+  // results agree bit for bit, infinities and NaNs included.
+  if (rows == 1) {
+    d_row.setZero();
+  } else {
+    d_row.row(0) = field.row(1) - field.row(0);
+    for (Index r = 1; r + 1 < rows; ++r) d_row.row(r) = (field.row(r + 1) - field.row(r - 1)) / 2.0;
+    d_row.row(rows - 1) = field.row(rows - 1) - field.row(rows - 2);
+  }
+  if (cols == 1) {
+    d_col.setZero();
+  } else {
+    const Index inner = cols - 2;
+    for (Index r = 0; r < rows; ++r) {
+      auto f = field.row(r);
+      auto g = d_col.row(r);
+      g(0) = f(1) - f(0);
+      g.segment(1, inner) = (f.segment(2, inner) - f.segment(0, inner)) / 2.0;
+      g(cols - 1) = f(cols - 1) - f(cols - 2);
+    }
+  }
+}
+
+Fields fields_from_distance(FieldArray distance, const Cell& goal, const FieldParams& params) {
+  params.validate();
+  require_non_empty(distance.rows(), distance.cols(), "distance");
+  require_in_bounds(distance.rows(), distance.cols(), goal, "goal");
+  const Index rows = distance.rows();
+  const Index cols = distance.cols();
+
+  Fields f;
+  f.goal = goal;
+  f.params = params;
+  f.attractive.resize(rows, cols);
+  f.repulsive.resize(rows, cols);
+  f.gradient_row.resize(rows, cols);
+  f.gradient_col.resize(rows, cols);
+
+  // Attractive: 1/2 xi (dr^2 + dc^2), the column term shared by every row.
+  const double half_xi = 0.5 * params.attractive_gain;
+  Eigen::Array<double, 1, Eigen::Dynamic> dc2(cols);
+  for (Index c = 0; c < cols; ++c) {
+    const double dc = static_cast<double>(c - goal.col);
+    dc2(c) = dc * dc;
+  }
+  for (Index r = 0; r < rows; ++r) {
+    const double dr = static_cast<double>(r - goal.row);
+    f.attractive.row(r) = half_xi * (dc2 + dr * dr);
+  }
+
+  // Repulsive: elementwise on the distance transform.
+  f.repulsive = distance.unaryExpr([&params](double d) { return repulsive_potential(d, params); });
+  f.total = f.attractive + f.repulsive;
+  gradient(f.total, f.gradient_row, f.gradient_col);
+  f.distance = std::move(distance);
+  return f;
+}
+
+Fields compute_fields(OccupancyView occupancy, const Cell& goal, const FieldParams& params) {
+  // Checked before the transform so that bad input costs nothing.
+  params.validate();
+  require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
+  require_in_bounds(occupancy.rows(), occupancy.cols(), goal, "goal");
+  return fields_from_distance(distance_transform(occupancy), goal, params);
+}
+
+}  // namespace hapf

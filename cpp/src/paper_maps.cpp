@@ -1,0 +1,58 @@
+#include "hapf/paper_maps.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace hapf {
+namespace {
+
+constexpr Index kRows = 400;
+constexpr Index kCols = 600;
+
+// Map 1, the classic 400 x 600 map that the paper's Table 1 parameters come from:
+// two rectangles and two discs.
+OccupancyArray map1() {
+  OccupancyArray occ = OccupancyArray::Zero(kRows, kCols);
+  add_rectangle(occ, 299, 399, 99, 249);
+  add_rectangle(occ, 149, 199, 399, 499);
+  add_disc(occ, 49, 199, 50);
+  add_disc(occ, 299, 399, 100);
+  return occ;
+}
+
+}  // namespace
+
+void add_rectangle(OccupancyArray& occupancy, Index row0, Index row1, Index col0, Index col1) {
+  const Index r0 = std::max<Index>(row0, 0);
+  const Index r1 = std::min<Index>(row1, occupancy.rows() - 1);
+  const Index c0 = std::max<Index>(col0, 0);
+  const Index c1 = std::min<Index>(col1, occupancy.cols() - 1);
+  if (r0 > r1 || c0 > c1) return;
+  occupancy.block(r0, c0, r1 - r0 + 1, c1 - c0 + 1) = 1;
+}
+
+void add_disc(OccupancyArray& occupancy, Index row, Index col, Index radius) {
+  const Index r0 = std::max<Index>(row - radius, 0);
+  const Index r1 = std::min<Index>(row + radius, occupancy.rows() - 1);
+  const Index c0 = std::max<Index>(col - radius, 0);
+  const Index c1 = std::min<Index>(col + radius, occupancy.cols() - 1);
+  for (Index r = r0; r <= r1; ++r) {
+    for (Index c = c0; c <= c1; ++c) {
+      const Index dr = r - row;
+      const Index dc = c - col;
+      if (dr * dr + dc * dc < radius * radius) occupancy(r, c) = 1;
+    }
+  }
+}
+
+PaperMap paper_map(int number) {
+  // Start and goal from the paper's Table 2, "(Y, X)", read as (row, col).
+  const Cell start{350, 50};
+  const Cell goal{50, 350};
+  if (number == 1) return PaperMap{1, GridMap(map1()), start, goal};
+  throw std::invalid_argument("paper_map: number must be 1, got " + std::to_string(number));
+}
+
+}  // namespace hapf

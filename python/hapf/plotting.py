@@ -1,0 +1,144 @@
+"""Figures: occupancy maps and potential fields as the paper draws them.
+
+matplotlib is imported inside each function, so ``import hapf`` works without it.
+Axes follow the grid convention: x is the column, y the row, row 0 at the top.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import hapf_cpp
+import numpy as np
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+Cell = Sequence[int]
+
+#: The paper's captions for the field figures of map 1 (Figs. 1-3).
+FIELD_CAPTIONS = {
+    "repulsive": "Fig. 1: Repulsive Potential Field - Map 1",
+    "attractive": "Fig. 2: Attractive Potential Field - Map 1",
+    "total": "Fig. 3: Total Potential Field - Map 1",
+}
+
+
+def _finite_for_display(field: np.ndarray) -> np.ndarray:
+    """The field with +inf (obstacles at rho = 0) clipped to its largest finite value."""
+    finite = np.isfinite(field)
+    if finite.all():
+        return field
+    top = field[finite].max() if finite.any() else 0.0
+    return np.where(finite, field, top)
+
+
+def plot_map(
+    occupancy: np.ndarray,
+    start: Cell | None = None,
+    goal: Cell | None = None,
+    *,
+    ax: Axes | None = None,
+    title: str | None = None,
+) -> Axes:
+    """Draw an occupancy grid (obstacles dark) with optional start and goal markers."""
+    import matplotlib.pyplot as plt
+
+    occupancy = np.asarray(occupancy)
+    if occupancy.ndim != 2:
+        raise ValueError(f"occupancy must be a 2-D array, got shape {occupancy.shape}")
+    if ax is None:
+        _, ax = plt.subplots(figsize=(7, 4.8))
+    ax.imshow(occupancy.astype(bool), cmap="gray_r", origin="upper", interpolation="nearest")
+    if start is not None:
+        ax.plot(start[1], start[0], "o", color="tab:green", markersize=9, label="start")
+    if goal is not None:
+        ax.plot(goal[1], goal[0], "*", color="tab:red", markersize=14, label="goal")
+    if start is not None or goal is not None:
+        ax.legend(loc="upper right")
+    ax.set_xlabel("col")
+    ax.set_ylabel("row")
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def plot_field_surface(
+    field: np.ndarray,
+    *,
+    ax: Any = None,
+    title: str | None = None,
+    stride: int | None = None,
+    cmap: str = "viridis",
+) -> Any:
+    """Draw a field as a 3-D surface (the paper's mesh plots); +inf is clipped for display."""
+    import matplotlib.pyplot as plt
+
+    field = np.asarray(field, dtype=float)
+    if field.ndim != 2 or field.size == 0:
+        raise ValueError(f"field must be a non-empty 2-D array, got shape {field.shape}")
+    if stride is None:
+        # About 100 samples along the longer side keeps the mesh readable and fast.
+        stride = max(1, max(field.shape) // 100)
+    if stride < 1:
+        raise ValueError(f"stride must be >= 1, got {stride}")
+    if ax is None:
+        fig = plt.figure(figsize=(8, 6))
+        ax = fig.add_subplot(projection="3d")
+    z = _finite_for_display(field)[::stride, ::stride]
+    rows = np.arange(0, field.shape[0], stride)
+    cols = np.arange(0, field.shape[1], stride)
+    x, y = np.meshgrid(cols, rows)
+    ax.plot_surface(x, y, z, cmap=cmap, linewidth=0, antialiased=False, rstride=1, cstride=1)
+    ax.set_xlabel("col")
+    ax.set_ylabel("row")
+    ax.set_zlabel("U")
+    # Row 0 at the back, as in the map view where row 0 is at the top.
+    ax.invert_yaxis()
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def save_figure(fig: Figure, path: str | Path, *, dpi: int = 110) -> Path:
+    """Write a figure as PNG, creating the folder, and close it."""
+    import matplotlib.pyplot as plt
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def paper_field_figures(
+    out_dir: str | Path,
+    *,
+    number: int = 1,
+    params: hapf_cpp.FieldParams | None = None,
+) -> list[Path]:
+    """Write a paper map and its repulsive, attractive and total fields (Figs. 1-3) as PNG.
+
+    ``params`` defaults to the paper's Table 1, the APF parameters the figures were drawn with.
+    """
+    import matplotlib.pyplot as plt
+
+    paper = hapf_cpp.paper_map(number)
+    fields = hapf_cpp.compute_fields(
+        paper.occupancy, paper.goal, params or hapf_cpp.FieldParams.paper_table1()
+    )
+    out_dir = Path(out_dir)
+    written = []
+    fig, ax = plt.subplots(figsize=(7, 4.8))
+    plot_map(paper.occupancy, paper.start, paper.goal, ax=ax, title=f"Map {number}")
+    written.append(save_figure(fig, out_dir / f"map{number}.png"))
+    for index, name in enumerate(("repulsive", "attractive", "total"), start=1):
+        fig = plt.figure(figsize=(8, 6))
+        ax = fig.add_subplot(projection="3d")
+        caption = FIELD_CAPTIONS[name].replace("Map 1", f"Map {number}")
+        plot_field_surface(getattr(fields, name), ax=ax, title=caption)
+        written.append(save_figure(fig, out_dir / f"fig{index}_{name}_map{number}.png"))
+    return written

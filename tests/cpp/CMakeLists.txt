@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(hapf_tests
+  test_grid.cpp
+  test_distance_transform.cpp
+  test_fields.cpp
+  test_paper_maps.cpp
+)
+target_link_libraries(hapf_tests PRIVATE hapf::core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(hapf_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,139 @@
+#include "hapf/distance_transform.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+namespace hapf {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The O(N^2) oracle: for every cell, the nearest obstacle centre by exhaustive search.
+FieldArray brute_force(const OccupancyArray& occ) {
+  FieldArray out = FieldArray::Constant(occ.rows(), occ.cols(), kInf);
+  for (Index r = 0; r < occ.rows(); ++r) {
+    for (Index c = 0; c < occ.cols(); ++c) {
+      double best = kInf;
+      for (Index r2 = 0; r2 < occ.rows(); ++r2) {
+        for (Index c2 = 0; c2 < occ.cols(); ++c2) {
+          if (occ(r2, c2) == 0) continue;
+          const double dr = static_cast<double>(r - r2);
+          const double dc = static_cast<double>(c - c2);
+          best = std::min(best, dr * dr + dc * dc);
+        }
+      }
+      out(r, c) = std::sqrt(best);
+    }
+  }
+  return out;
+}
+
+void expect_matches_oracle(const OccupancyArray& occ) {
+  const FieldArray got = distance_transform(occ);
+  const FieldArray want = brute_force(occ);
+  ASSERT_EQ(got.rows(), want.rows());
+  ASSERT_EQ(got.cols(), want.cols());
+  for (Index r = 0; r < occ.rows(); ++r) {
+    for (Index c = 0; c < occ.cols(); ++c) {
+      if (std::isinf(want(r, c))) {
+        EXPECT_TRUE(std::isinf(got(r, c)) && got(r, c) > 0) << "at " << r << "," << c;
+      } else {
+        EXPECT_NEAR(got(r, c), want(r, c), 1e-12) << "at " << r << "," << c;
+      }
+    }
+  }
+}
+
+TEST(DistanceTransform, RandomGridsMatchBruteForce) {
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<int> size(1, 24);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Index rows = size(rng);
+    const Index cols = size(rng);
+    const double density = unit(rng) * 0.6;
+    OccupancyArray occ(rows, cols);
+    for (Index i = 0; i < occ.size(); ++i) occ.data()[i] = unit(rng) < density ? 1 : 0;
+    SCOPED_TRACE(testing::Message() << "trial " << trial << " shape " << rows << "x" << cols);
+    expect_matches_oracle(occ);
+  }
+}
+
+TEST(DistanceTransform, NoObstacleIsInfiniteEverywhere) {
+  const FieldArray d = distance_transform(OccupancyArray::Zero(5, 7));
+  EXPECT_TRUE((d == kInf).all());
+}
+
+TEST(DistanceTransform, AllObstacleIsZeroEverywhere) {
+  const FieldArray d = distance_transform(OccupancyArray::Ones(4, 3));
+  EXPECT_TRUE((d == 0.0).all());
+}
+
+TEST(DistanceTransform, SingleCellGrids) {
+  EXPECT_EQ(distance_transform(OccupancyArray::Ones(1, 1))(0, 0), 0.0);
+  EXPECT_EQ(distance_transform(OccupancyArray::Zero(1, 1))(0, 0), kInf);
+}
+
+TEST(DistanceTransform, OneRowAndOneColumn) {
+  OccupancyArray row = OccupancyArray::Zero(1, 6);
+  row(0, 2) = 1;
+  const FieldArray d = distance_transform(row);
+  const double want[] = {2, 1, 0, 1, 2, 3};
+  for (Index c = 0; c < 6; ++c) EXPECT_EQ(d(0, c), want[c]);
+
+  OccupancyArray col = OccupancyArray::Zero(5, 1);
+  col(4, 0) = 1;
+  const FieldArray e = distance_transform(col);
+  for (Index r = 0; r < 5; ++r) EXPECT_EQ(e(r, 0), static_cast<double>(4 - r));
+}
+
+TEST(DistanceTransform, SingleObstacleGivesExactEuclideanDistances) {
+  OccupancyArray occ = OccupancyArray::Zero(7, 9);
+  occ(3, 4) = 1;
+  const FieldArray d = distance_transform(occ);
+  for (Index r = 0; r < 7; ++r) {
+    for (Index c = 0; c < 9; ++c) {
+      EXPECT_DOUBLE_EQ(d(r, c), std::hypot(static_cast<double>(r - 3), static_cast<double>(c - 4)));
+    }
+  }
+  EXPECT_DOUBLE_EQ(d(0, 0), 5.0);  // The 3-4-5 triangle, exactly.
+}
+
+TEST(DistanceTransform, ObstaclesOnEachBorder) {
+  for (int side = 0; side < 4; ++side) {
+    OccupancyArray occ = OccupancyArray::Zero(6, 8);
+    if (side == 0) occ.row(0).setConstant(1);
+    if (side == 1) occ.row(5).setConstant(1);
+    if (side == 2) occ.col(0).setConstant(1);
+    if (side == 3) occ.col(7).setConstant(1);
+    SCOPED_TRACE(side);
+    expect_matches_oracle(occ);
+    const FieldArray d = distance_transform(occ);
+    // A full border line makes the distance the plain offset from it.
+    if (side == 0) EXPECT_EQ(d(5, 3), 5.0);
+    if (side == 1) EXPECT_EQ(d(0, 3), 5.0);
+    if (side == 2) EXPECT_EQ(d(2, 7), 7.0);
+    if (side == 3) EXPECT_EQ(d(2, 0), 7.0);
+  }
+  OccupancyArray corner = OccupancyArray::Zero(5, 5);
+  corner(4, 4) = 1;
+  expect_matches_oracle(corner);
+}
+
+TEST(DistanceTransform, IntoBufferAndShapeChecks) {
+  OccupancyArray occ = OccupancyArray::Zero(3, 3);
+  occ(1, 1) = 1;
+  FieldArray out(3, 3);
+  distance_transform_into(occ, out);
+  EXPECT_DOUBLE_EQ(out(0, 0), std::sqrt(2.0));
+  FieldArray wrong(3, 4);
+  EXPECT_THROW(distance_transform_into(occ, wrong), std::invalid_argument);
+  EXPECT_THROW(distance_transform(OccupancyArray(0, 4)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hapf

@@ -1,0 +1,165 @@
+#include "hapf/fields.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace hapf {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(FieldParams, PaperPresets) {
+  const FieldParams t1 = FieldParams::paper_table1();
+  EXPECT_EQ(t1.influence_distance, 2.0);
+  EXPECT_EQ(t1.repulsive_gain, 450.0);
+  EXPECT_EQ(t1.attractive_gain, 0.0025);
+  EXPECT_EQ(t1.distance_scale, 100.0);
+  EXPECT_EQ(t1.distance_offset, 1.0);
+  const FieldParams t2 = FieldParams::paper_table2();
+  EXPECT_EQ(t2.influence_distance, 20.0);
+  EXPECT_EQ(t2.repulsive_gain, 1000.0);
+  EXPECT_EQ(t2.attractive_gain, 0.0025);
+  EXPECT_EQ(t2.distance_scale, 1.0);
+  EXPECT_EQ(t2.distance_offset, 0.0);
+  EXPECT_NO_THROW(t1.validate());
+  EXPECT_NO_THROW(t2.validate());
+}
+
+void expect_invalid(FieldParams p, const std::string& name) {
+  try {
+    p.validate();
+    FAIL() << "no exception for " << name;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+  }
+}
+
+TEST(FieldParams, InvalidValuesThrowNamingTheParameter) {
+  const double nan = std::nan("");
+  FieldParams p;
+  p.attractive_gain = -1;
+  expect_invalid(p, "attractive_gain");
+  p = {};
+  p.attractive_gain = nan;
+  expect_invalid(p, "attractive_gain");
+  p = {};
+  p.repulsive_gain = -0.5;
+  expect_invalid(p, "repulsive_gain");
+  p = {};
+  p.repulsive_gain = nan;
+  expect_invalid(p, "repulsive_gain");
+  p = {};
+  p.influence_distance = 0;
+  expect_invalid(p, "influence_distance");
+  p = {};
+  p.influence_distance = nan;
+  expect_invalid(p, "influence_distance");
+  p = {};
+  p.distance_scale = 0;
+  expect_invalid(p, "distance_scale");
+  p = {};
+  p.distance_scale = -2;
+  expect_invalid(p, "distance_scale");
+  p = {};
+  p.distance_offset = -1;
+  expect_invalid(p, "distance_offset");
+  p = {};
+  p.influence_distance = kInf;  // No cut-off at all is allowed.
+  EXPECT_NO_THROW(p.validate());
+}
+
+TEST(Fields, HandComputedCells) {
+  // 3 x 5, one obstacle at (1, 0); goal (1, 4).
+  OccupancyArray occ = OccupancyArray::Zero(3, 5);
+  occ(1, 0) = 1;
+  FieldParams p;
+  p.attractive_gain = 2.0;
+  p.repulsive_gain = 8.0;
+  p.influence_distance = 2.0;
+  p.distance_scale = 1.0;
+  p.distance_offset = 0.0;
+  const Fields f = compute_fields(occ, {1, 4}, p);
+
+  // (0, 0): d = 1, rho = 1 <= 2: U_rep = 1/2 * 8 * (1 - 1/2)^2 = 1; U_att = 1/2 * 2 * (1 + 16) = 17.
+  EXPECT_DOUBLE_EQ(f.distance(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(f.repulsive(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(f.attractive(0, 0), 17.0);
+  EXPECT_DOUBLE_EQ(f.total(0, 0), 18.0);
+  // (0, 1): d = sqrt(2), rho <= 2: U_rep = 4 * (1/sqrt(2) - 1/2)^2.
+  EXPECT_DOUBLE_EQ(f.repulsive(0, 1), 4.0 * std::pow(1.0 / std::sqrt(2.0) - 0.5, 2));
+  // (1, 2): d = 2 = rho0, still inside: U_rep = 0 exactly (1/2 - 1/2).
+  EXPECT_DOUBLE_EQ(f.repulsive(1, 2), 0.0);
+  // (1, 3): d = 3 > rho0: U_rep = 0.
+  EXPECT_DOUBLE_EQ(f.repulsive(1, 3), 0.0);
+  // The goal: U_att = 0.
+  EXPECT_DOUBLE_EQ(f.attractive(1, 4), 0.0);
+  // The obstacle with offset 0: rho = 0, U_rep and U are +inf.
+  EXPECT_EQ(f.repulsive(1, 0), kInf);
+  EXPECT_EQ(f.total(1, 0), kInf);
+  // Gradient along columns at (1, 4), one-sided: U(1,4) - U(1,3) = 0 - 1/2*2*1 = -1.
+  EXPECT_DOUBLE_EQ(f.gradient_col(1, 4), -1.0);
+  // Central difference at (0, 3): (U(0,4) - U(0,2)) / 2 = ((1 + 0) - (1 + 4)) / 2 = -2.
+  EXPECT_DOUBLE_EQ(f.gradient_col(0, 3), -2.0);
+  // Along rows at (0, 4), one-sided: U(1,4) - U(0,4) = 0 - 1 = -1.
+  EXPECT_DOUBLE_EQ(f.gradient_row(0, 4), -1.0);
+  EXPECT_EQ(f.goal, (Cell{1, 4}));
+}
+
+TEST(Fields, ClassicDistanceMappingKeepsObstaclesFinite) {
+  OccupancyArray occ = OccupancyArray::Zero(4, 4);
+  occ(0, 0) = 1;
+  const Fields f = compute_fields(occ, {3, 3}, FieldParams::paper_table1());
+  // rho = 0 / 100 + 1 = 1: U_rep = 1/2 * 450 * (1 - 1/2)^2 = 56.25.
+  EXPECT_DOUBLE_EQ(f.repulsive(0, 0), 56.25);
+  // (3, 3): d = sqrt(18), rho = 1 + sqrt(18)/100.
+  const double rho = 1.0 + std::sqrt(18.0) / 100.0;
+  EXPECT_DOUBLE_EQ(f.repulsive(3, 3), 225.0 * std::pow(1.0 / rho - 0.5, 2));
+  EXPECT_TRUE(f.total.allFinite());
+}
+
+TEST(Fields, NoObstacleMeansNoRepulsion) {
+  const Fields f = compute_fields(OccupancyArray::Zero(3, 3), {0, 0}, FieldParams{});
+  EXPECT_TRUE((f.distance == kInf).all());
+  EXPECT_TRUE((f.repulsive == 0.0).all());
+  EXPECT_TRUE((f.total == f.attractive).all());
+}
+
+TEST(Fields, SingleRowGridHasZeroRowGradient) {
+  const Fields f = compute_fields(OccupancyArray::Zero(1, 4), {0, 0}, FieldParams{});
+  EXPECT_TRUE((f.gradient_row == 0.0).all());
+  EXPECT_DOUBLE_EQ(f.gradient_col(0, 0), f.total(0, 1) - f.total(0, 0));
+}
+
+TEST(Fields, BadGoalAndParametersThrow) {
+  const OccupancyArray occ = OccupancyArray::Zero(3, 3);
+  EXPECT_THROW(compute_fields(occ, {3, 0}, FieldParams{}), std::out_of_range);
+  EXPECT_THROW(compute_fields(occ, {0, -1}, FieldParams{}), std::out_of_range);
+  FieldParams bad;
+  bad.distance_scale = 0;
+  EXPECT_THROW(compute_fields(occ, {0, 0}, bad), std::invalid_argument);
+  EXPECT_THROW(compute_fields(OccupancyArray(0, 0), {0, 0}, FieldParams{}), std::invalid_argument);
+}
+
+TEST(Gradient, MatchesNumpyConvention) {
+  FieldArray f(3, 3);
+  f << 1, 2, 4,
+       2, 4, 8,
+       4, 8, 16;
+  FieldArray gr(3, 3), gc(3, 3);
+  gradient(f, gr, gc);
+  // Rows: one-sided at 0 and 2, central at 1.
+  EXPECT_DOUBLE_EQ(gr(0, 2), 4.0);
+  EXPECT_DOUBLE_EQ(gr(1, 2), 6.0);
+  EXPECT_DOUBLE_EQ(gr(2, 2), 8.0);
+  EXPECT_DOUBLE_EQ(gc(2, 0), 4.0);
+  EXPECT_DOUBLE_EQ(gc(2, 1), 6.0);
+  EXPECT_DOUBLE_EQ(gc(2, 2), 8.0);
+  FieldArray wrong(2, 3);
+  EXPECT_THROW(gradient(f, wrong, gc), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hapf
