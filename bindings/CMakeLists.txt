@@ -7,6 +7,10 @@ pybind11_add_module(hapf_cpp
   src/bind_distance_transform.cpp
   src/bind_fields.cpp
   src/bind_paper_maps.cpp
+  src/bind_path_metrics.cpp
+  src/bind_apf_planner.cpp
+  src/bind_astar.cpp
+  src/bind_hybrid.cpp
 )
 target_include_directories(hapf_cpp PRIVATE src)
 target_link_libraries(hapf_cpp PRIVATE hapf::core)

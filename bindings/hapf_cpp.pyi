@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Optional, Tuple
+from typing import ClassVar, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -99,3 +99,158 @@ class PaperMap:
 
 def paper_map(number: int) -> PaperMap: ...
 def _occupancy_data_address(occupancy: npt.ArrayLike) -> int: ...
+
+class PathMetrics:
+    @property
+    def length(self) -> float: ...
+    @property
+    def min_clearance(self) -> float: ...
+    @property
+    def mean_clearance(self) -> float: ...
+    @property
+    def smoothness(self) -> float: ...
+    @property
+    def potential_cost(self) -> float: ...
+    @property
+    def collision_free(self) -> bool: ...
+
+def path_metrics(
+    path: npt.ArrayLike, distance: npt.ArrayLike, potential: npt.ArrayLike
+) -> PathMetrics: ...
+def path_collision_free(path: npt.ArrayLike, distance: npt.ArrayLike) -> bool: ...
+
+class ApfStatus:
+    REACHED: ClassVar[ApfStatus]
+    LOCAL_MINIMUM: ClassVar[ApfStatus]
+    OSCILLATION: ClassVar[ApfStatus]
+    COLLISION: ClassVar[ApfStatus]
+    MAX_ITERATIONS: ClassVar[ApfStatus]
+    START_BLOCKED: ClassVar[ApfStatus]
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+class ApfParams:
+    step: float
+    max_iterations: int
+    goal_tolerance: float
+    sampling: str
+    gradient_tolerance: float
+    oscillation_window: int
+    oscillation_radius: float
+    def __init__(
+        self,
+        *,
+        step: float = 1.0,
+        max_iterations: int = 1000,
+        goal_tolerance: float = 2.0,
+        sampling: str = "nearest",
+        gradient_tolerance: float = 1e-9,
+        oscillation_window: int = 20,
+        oscillation_radius: float = 2.0,
+    ) -> None: ...
+    def validate(self) -> None: ...
+
+class ApfResult:
+    @property
+    def status(self) -> ApfStatus: ...
+    @property
+    def path(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def stop_point(self) -> Tuple[float, float]: ...
+    @property
+    def metrics(self) -> PathMetrics: ...
+
+def plan_apf(
+    fields: Fields, start: Cell, goal: Cell, params: Optional[ApfParams] = None
+) -> ApfResult: ...
+
+class AStarStatus:
+    REACHED: ClassVar[AStarStatus]
+    NO_PATH: ClassVar[AStarStatus]
+    START_BLOCKED: ClassVar[AStarStatus]
+    GOAL_BLOCKED: ClassVar[AStarStatus]
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+class AStarParams:
+    cost_model: str
+    potential_weight: float
+    connectivity: int
+    corner_cutting: bool
+    heuristic_weight: float
+    record_expanded: bool
+    compute_metrics: bool
+    def __init__(
+        self,
+        *,
+        cost_model: str = "length_weighted",
+        potential_weight: float = 1.0,
+        connectivity: int = 8,
+        corner_cutting: bool = False,
+        heuristic_weight: float = 1.0,
+        record_expanded: bool = False,
+        compute_metrics: bool = True,
+    ) -> None: ...
+    def validate(self) -> None: ...
+
+class _SearchOutcome:
+    """Stub only: the search properties that AStarResult and HybridResult both have."""
+
+    @property
+    def status(self) -> AStarStatus: ...
+    @property
+    def path(self) -> npt.NDArray[np.int64]: ...
+    @property
+    def cost(self) -> float: ...
+    @property
+    def length(self) -> float: ...
+    @property
+    def expansions(self) -> int: ...
+    @property
+    def expanded(self) -> Optional[npt.NDArray[np.bool_]]: ...
+    @property
+    def metrics(self) -> PathMetrics: ...
+
+class AStarResult(_SearchOutcome): ...
+
+class AStarPlanner:
+    params: AStarParams
+    def __init__(
+        self,
+        occupancy: npt.ArrayLike,
+        potential: npt.ArrayLike,
+        params: Optional[AStarParams] = None,
+    ) -> None: ...
+    def plan(self, start: Cell, goal: Cell) -> AStarResult: ...
+    @property
+    def shape(self) -> Tuple[int, int]: ...
+
+def plan_astar(
+    occupancy: npt.ArrayLike,
+    potential: npt.ArrayLike,
+    start: Cell,
+    goal: Cell,
+    params: Optional[AStarParams] = None,
+) -> AStarResult: ...
+
+class HybridResult(_SearchOutcome):
+    @property
+    def fields(self) -> Fields: ...
+    @property
+    def potential(self) -> str: ...
+
+def plan_hybrid(
+    occupancy: npt.ArrayLike,
+    start: Cell,
+    goal: Cell,
+    field_params: Optional[FieldParams] = None,
+    astar_params: Optional[AStarParams] = None,
+    *,
+    potential: str = "total",
+) -> HybridResult: ...

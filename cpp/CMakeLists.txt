@@ -3,6 +3,10 @@ add_library(hapf_core STATIC
   src/distance_transform.cpp
   src/fields.cpp
   src/paper_maps.cpp
+  src/path_metrics.cpp
+  src/apf_planner.cpp
+  src/astar.cpp
+  src/hybrid.cpp
 )
 add_library(hapf::core ALIAS hapf_core)
 target_include_directories(hapf_core PUBLIC

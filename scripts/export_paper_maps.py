@@ -40,7 +40,7 @@ def export(number: int, out_dir: Path) -> list[Path]:
 
 def main() -> int:
     out_dir = Path(__file__).resolve().parent.parent / "maps"
-    for number in (1,):
+    for number in (1, 2):
         for path in export(number, out_dir):
             print(path)
     return 0

@@ -2,10 +2,12 @@
 #pragma once
 
 #include "hapf/grid.hpp"
+#include "hapf/path_metrics.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -65,11 +67,79 @@ inline BorrowedOccupancy borrow_occupancy(const py::handle& obj, const char* nam
   return {std::move(a)};
 }
 
-/// A read-only numpy view of `field`, owned by `owner` (no copy).
-inline py::array field_view(const FieldArray& field, py::handle owner) {
-  py::array_t<double> a({field.rows(), field.cols()}, field.data(), owner);
+/// A read-only float64 field borrowed from numpy: the array is kept alive while the view is used.
+struct BorrowedField {
+  py::array array;  ///< The array the view reads (the caller's own when float64 and C-contiguous).
+  /// Zero-copy Eigen view of `array`.
+  FieldMap view() const {
+    return {static_cast<const double*>(array.data()), array.shape(0), array.shape(1)};
+  }
+};
+
+/// Raises TypeError naming `name` unless `a` holds real numbers (float or integer).
+inline void require_real(const py::array& a, const char* name) {
+  const char kind = a.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u') {
+    throw py::type_error(std::string(name) + " must be a real-valued array, got dtype " +
+                         std::string(py::str(a.dtype())));
+  }
+}
+
+/// A property setter that keeps a parameter struct valid: the new value is checked before it is stored.
+template <typename Params, typename T, T Params::*Member>
+void set_checked(Params& params, T value) {
+  Params next = params;
+  next.*Member = value;
+  next.validate();
+  params = next;
+}
+
+/// Borrows a 2-D real-valued field; float64 C-contiguous is read in place, other layouts or real dtypes are converted.
+inline BorrowedField borrow_field(const py::handle& obj, const char* name) {
+  py::array a = as_ndarray(obj, name);
+  require_real(a, name);
+  require_2d(a, name);
+  if (!(a.dtype().is(py::dtype::of<double>()) && (a.flags() & py::array::c_style))) {
+    a = py::module_::import("numpy").attr("ascontiguousarray")(a, py::arg("dtype") = "float64");
+  }
+  return {std::move(a)};
+}
+
+/// Raises ValueError unless two borrowed arrays have the same shape.
+inline void require_same_shape(const py::array& a, const char* a_name, const py::array& b,
+                               const char* b_name) {
+  if (a.shape(0) != b.shape(0) || a.shape(1) != b.shape(1)) {
+    throw py::value_error(std::string(b_name) + " shape " + shape_string(b) + " differs from " +
+                          a_name + " shape " + shape_string(a));
+  }
+}
+
+/// Copies an (N, 2) real array of (row, col) points into a path.
+inline PathArray to_path(const py::handle& obj, const char* name) {
+  py::array a = as_ndarray(obj, name);
+  require_real(a, name);
+  if (a.ndim() != 2 || a.shape(1) != 2) {
+    throw py::value_error(std::string(name) + " must have shape (N, 2), got " + shape_string(a));
+  }
+  const auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+  PathArray path(a.shape(0), 2);
+  std::copy(d.data(), d.data() + d.size(), path.data());
+  return path;
+}
+
+/// A read-only numpy view of any row-major Eigen matrix, owned by `owner` (no copy).
+template <typename Matrix>
+py::array matrix_view(const Matrix& m, py::handle owner) {
+  using Scalar = typename Matrix::Scalar;
+  py::array_t<Scalar> a({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())},
+                        m.data(), owner);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return std::move(a);
+}
+
+/// A read-only numpy view of `field`, owned by `owner` (no copy).
+inline py::array field_view(const FieldArray& field, py::handle owner) {
+  return matrix_view(field, owner);
 }
 
 /// A read-only numpy bool view of a 0/1 occupancy, owned by `owner` (no copy).
@@ -115,6 +185,9 @@ inline Cell to_cell(const py::handle& obj, const char* name) {
 
 /// A cell as a Python (row, col) tuple.
 inline py::tuple to_tuple(const Cell& cell) { return py::make_tuple(cell.row, cell.col); }
+
+/// The repr of path metrics, shared by every result that carries them (bind_path_metrics.cpp).
+std::string repr(const PathMetrics& m);
 
 /// Python's repr of a float, for __repr__ strings.
 inline std::string float_repr(double x) { return py::repr(py::float_(x)); }

@@ -12,14 +12,6 @@ std::string repr(const FieldParams& p) {
          ", distance_offset=" + float_repr(p.distance_offset) + ")";
 }
 
-// A setter that keeps the parameters valid: the new value is checked before it is stored.
-template <double FieldParams::*Member>
-void set_checked(FieldParams& p, double value) {
-  FieldParams next = p;
-  next.*Member = value;
-  next.validate();
-  p = next;
-}
 
 py::tuple params_state(const FieldParams& p) {
   return py::make_tuple(p.attractive_gain, p.repulsive_gain, p.influence_distance,
@@ -48,17 +40,17 @@ void bind_fields(py::module_& m) {
            py::arg("distance_offset") = FieldParams{}.distance_offset,
            "Field parameters; ValueError names any parameter out of range.")
       .def_property("attractive_gain", [](const FieldParams& p) { return p.attractive_gain; },
-                    &set_checked<&FieldParams::attractive_gain>, "xi, finite and >= 0.")
+                    &set_checked<FieldParams, double, &FieldParams::attractive_gain>, "xi, finite and >= 0.")
       .def_property("repulsive_gain", [](const FieldParams& p) { return p.repulsive_gain; },
-                    &set_checked<&FieldParams::repulsive_gain>, "eta, finite and >= 0.")
+                    &set_checked<FieldParams, double, &FieldParams::repulsive_gain>, "eta, finite and >= 0.")
       .def_property("influence_distance", [](const FieldParams& p) { return p.influence_distance; },
-                    &set_checked<&FieldParams::influence_distance>,
+                    &set_checked<FieldParams, double, &FieldParams::influence_distance>,
                     "rho0, > 0 (+inf: obstacles repel everywhere).")
       .def_property("distance_scale", [](const FieldParams& p) { return p.distance_scale; },
-                    &set_checked<&FieldParams::distance_scale>,
+                    &set_checked<FieldParams, double, &FieldParams::distance_scale>,
                     "Divides the obstacle distance in cells; finite and > 0.")
       .def_property("distance_offset", [](const FieldParams& p) { return p.distance_offset; },
-                    &set_checked<&FieldParams::distance_offset>,
+                    &set_checked<FieldParams, double, &FieldParams::distance_offset>,
                     "Added to the scaled distance; finite and >= 0 (0 makes obstacles +inf).")
       .def_static("paper_table1", &FieldParams::paper_table1,
                   "The paper's Table 1 (APF): rho0 2, eta 450, xi 0.0025 on rho = d / 100 + 1.")
@@ -73,7 +65,7 @@ void bind_fields(py::module_& m) {
             return params_state(a).equal(params_state(b));
           },
           py::arg("other"), "Equal when every parameter is.")
-      .def("__repr__", &repr)
+      .def("__repr__", [](const FieldParams& p) { return repr(p); })
       .def(py::pickle(&params_state, [](const py::tuple& t) {
         if (t.size() != 5) throw py::value_error("FieldParams: bad pickle state");
         FieldParams p{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),

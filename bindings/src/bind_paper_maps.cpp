@@ -23,7 +23,7 @@ void bind_paper_maps(py::module_& m) {
       });
 
   m.def("paper_map", &paper_map, py::arg("number"),
-        "The paper's map `number` (1) with its start and goal; ValueError for an unknown number.");
+        "The paper's map `number` (1 or 2) with its start and goal; ValueError for an unknown number.");
 }
 
 }  // namespace hapf::py_bind

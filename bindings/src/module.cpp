@@ -8,15 +8,23 @@ void bind_grid(py::module_& m);
 void bind_distance_transform(py::module_& m);
 void bind_fields(py::module_& m);
 void bind_paper_maps(py::module_& m);
+void bind_path_metrics(py::module_& m);
+void bind_apf_planner(py::module_& m);
+void bind_astar(py::module_& m);
+void bind_hybrid(py::module_& m);
 }  // namespace hapf::py_bind
 
 PYBIND11_MODULE(hapf_cpp, m) {
   m.doc() =
       "Compiled core of hapf: grid maps, the exact Euclidean distance transform and the "
-      "artificial potential fields. Cells are (row, col), arrays row-major, distances in cells.";
+      "artificial potential fields, the APF planner and A* on potential costs. Cells are (row, col), arrays row-major, distances in cells.";
   m.attr("__version__") = HAPF_VERSION;
   hapf::py_bind::bind_grid(m);
   hapf::py_bind::bind_distance_transform(m);
   hapf::py_bind::bind_fields(m);
   hapf::py_bind::bind_paper_maps(m);
+  hapf::py_bind::bind_path_metrics(m);
+  hapf::py_bind::bind_apf_planner(m);
+  hapf::py_bind::bind_astar(m);
+  hapf::py_bind::bind_hybrid(m);
 }

@@ -14,11 +14,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void require(bool ok, const char* name, const char* rule, double value) {
-  if (!ok) {
-    std::ostringstream msg;
-    msg << name << " must be " << rule << ", got " << value;
-    throw std::invalid_argument(msg.str());
-  }
+  if (!ok) throw_invalid(name, rule, value);
 }
 
 }  // namespace

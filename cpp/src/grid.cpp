@@ -1,6 +1,7 @@
 #include "hapf/grid.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -15,12 +16,33 @@ void require_in_bounds(Index rows, Index cols, const Cell& cell, const char* wha
   }
 }
 
+void throw_invalid(const char* name, const char* rule, double value) {
+  std::ostringstream msg;
+  msg << name << " must be " << rule << ", got " << value;
+  throw std::invalid_argument(msg.str());
+}
+
 void require_non_empty(Index rows, Index cols, const char* what) {
   if (rows <= 0 || cols <= 0) {
     throw std::invalid_argument(std::string(what) + " must not be empty, got shape (" +
                                 std::to_string(rows) + ", " + std::to_string(cols) + ")");
   }
 }
+
+namespace {
+template <typename Array, typename View>
+Eigen::Map<const Array> packed(const View& view, Array& storage) {
+  if (view.outerStride() == view.cols()) return {view.data(), view.rows(), view.cols()};
+  storage = view;
+  return {storage.data(), storage.rows(), storage.cols()};
+}
+}  // namespace
+
+OccupancyMap packed_view(OccupancyView view, OccupancyArray& storage) {
+  return packed(view, storage);
+}
+
+FieldMap packed_view(FieldView view, FieldArray& storage) { return packed(view, storage); }
 
 GridMap::GridMap(OccupancyArray occupancy, double resolution, double origin_x, double origin_y)
     : occupancy_(std::move(occupancy)),

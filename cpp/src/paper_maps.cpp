@@ -22,6 +22,19 @@ OccupancyArray map1() {
   return occ;
 }
 
+// Map 2, of this project's design (the paper does not give its geometry): a concave
+// corner that opens toward the start across the straight line to the goal, plus two
+// discs off that line. Table 1's descent runs into the corner and is trapped where the
+// walls' repulsion balances the goal's pull.
+OccupancyArray map2() {
+  OccupancyArray occ = OccupancyArray::Zero(kRows, kCols);
+  add_rectangle(occ, 130, 159, 150, 329);  // top wall of the corner
+  add_rectangle(occ, 130, 309, 300, 329);  // right wall of the corner
+  add_disc(occ, 49, 450, 40);
+  add_disc(occ, 300, 480, 60);
+  return occ;
+}
+
 }  // namespace
 
 void add_rectangle(OccupancyArray& occupancy, Index row0, Index row1, Index col0, Index col1) {
@@ -52,7 +65,8 @@ PaperMap paper_map(int number) {
   const Cell start{350, 50};
   const Cell goal{50, 350};
   if (number == 1) return PaperMap{1, GridMap(map1()), start, goal};
-  throw std::invalid_argument("paper_map: number must be 1, got " + std::to_string(number));
+  if (number == 2) return PaperMap{2, GridMap(map2()), start, goal};
+  throw std::invalid_argument("paper_map: number must be 1 or 2, got " + std::to_string(number));
 }
 
 }  // namespace hapf

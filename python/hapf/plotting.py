@@ -10,8 +10,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import hapf_cpp
 import numpy as np
+
+import hapf_cpp
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes

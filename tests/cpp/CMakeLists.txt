@@ -6,6 +6,10 @@ add_executable(hapf_tests
   test_distance_transform.cpp
   test_fields.cpp
   test_paper_maps.cpp
+  test_path_metrics.cpp
+  test_apf_planner.cpp
+  test_astar.cpp
+  test_hybrid.cpp
 )
 target_link_libraries(hapf_tests PRIVATE hapf::core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(hapf_tests DISCOVERY_TIMEOUT 60)

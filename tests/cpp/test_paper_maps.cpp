@@ -58,6 +58,7 @@ TEST(PaperMap, Map1ObstacleCountIsTheUnionOfTheShapes) {
 
 TEST(PaperMap, UnknownNumberThrows) {
   EXPECT_THROW(paper_map(0), std::invalid_argument);
+  EXPECT_NO_THROW(paper_map(2));
   EXPECT_THROW(paper_map(7), std::invalid_argument);
 }
 

@@ -6,9 +6,8 @@ import ast
 import inspect
 from pathlib import Path
 
-import hapf_cpp
-
 import hapf
+import hapf_cpp
 
 PUBLIC = [name for name in dir(hapf_cpp) if not name.startswith("__")]
 
@@ -25,6 +24,8 @@ def test_every_function_and_method_has_a_docstring():
             for member, value in vars(obj).items():
                 if member.startswith("_") and member not in ("__init__", "__repr__", "__eq__"):
                     continue
+                if member in ("name", "value") and hasattr(obj, "__members__"):
+                    continue  # pybind11's own enum properties
                 if callable(value) or isinstance(value, property):
                     assert getattr(value, "__doc__", None), f"{name}.{member}"
         elif callable(obj):

@@ -2,12 +2,12 @@ from __future__ import annotations
 
 import itertools
 
-import hapf_cpp
 import numpy as np
 import pytest
 from scipy import ndimage
 
 import hapf
+import hapf_cpp
 
 
 def reference(occupancy: np.ndarray) -> np.ndarray:

@@ -39,6 +39,16 @@ struct WorldPoint {
   double y = 0.0;  ///< Metres along the row axis.
 };
 
+/// Read-only view of an occupancy whose owner outlives the view.
+using OccupancyMap = Eigen::Map<const OccupancyArray>;
+/// Read-only view of a field whose owner outlives the view.
+using FieldMap = Eigen::Map<const FieldArray>;
+
+/// A plain view of `view`'s data, or of a copy made into `storage` when its rows are not packed.
+OccupancyMap packed_view(OccupancyView view, OccupancyArray& storage);
+/// A plain view of `view`'s data, or of a copy made into `storage` when its rows are not packed.
+FieldMap packed_view(FieldView view, FieldArray& storage);
+
 /// True when `cell` lies on a rows x cols grid.
 inline bool in_bounds(Index rows, Index cols, const Cell& cell) {
   return cell.row >= 0 && cell.row < rows && cell.col >= 0 && cell.col < cols;
@@ -46,6 +56,9 @@ inline bool in_bounds(Index rows, Index cols, const Cell& cell) {
 
 /// Throws std::out_of_range naming `what` unless `cell` lies on a rows x cols grid.
 void require_in_bounds(Index rows, Index cols, const Cell& cell, const char* what);
+
+/// Throws std::invalid_argument "<name> must be <rule>, got <value>".
+[[noreturn]] void throw_invalid(const char* name, const char* rule, double value);
 
 /// Throws std::invalid_argument naming `what` when the array has no cells.
 void require_non_empty(Index rows, Index cols, const char* what);

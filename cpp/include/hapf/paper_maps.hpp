@@ -13,7 +13,7 @@ struct PaperMap {
   Cell goal;       ///< The paper's goal, (row, col).
 };
 
-/// Paper map `number` (1); throws std::invalid_argument for any other number.
+/// Paper map `number` (1 or 2); throws std::invalid_argument for any other number.
 PaperMap paper_map(int number);
 
 /// Marks the cells of an axis-aligned rectangle, inclusive 0-based ranges clipped to the grid.

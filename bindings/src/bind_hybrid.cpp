@@ -1,0 +1,43 @@
+#include "arrays.hpp"
+#include "bind_astar.hpp"
+#include "hapf/hybrid.hpp"
+
+namespace hapf::py_bind {
+
+void bind_hybrid(py::module_& m) {
+  py::class_<HybridResult> result(m, "HybridResult",
+                                  "The outcome of a hybrid plan: the A* search and the fields it ran on.");
+  bind_search_properties<HybridResult>(result, [](const HybridResult& r) -> const AStarResult& { return r.search; });
+  result
+      .def_property_readonly(
+          "fields", [](py::object self) { return py::cast(self.cast<HybridResult&>().fields, py::return_value_policy::reference_internal, self); },
+          "The Fields the search ran on.")
+      .def_property_readonly(
+          "potential", [](const HybridResult& r) { return std::string(to_string(r.potential)); },
+          "Which field entered the cost: 'total' or 'repulsive'.")
+      .def("__repr__", [](const HybridResult& r) {
+        return "HybridResult(" + search_repr(r.search) + ", potential='" + to_string(r.potential) + "')";
+      });
+
+  m.def(
+      "plan_hybrid",
+      [](const py::handle& occupancy, const py::handle& start, const py::handle& goal,
+         const FieldParams* field_params, const AStarParams* astar_params,
+         const std::string& potential) {
+        const BorrowedOccupancy occ = borrow_occupancy(occupancy);
+        const Cell s = to_cell(start, "start");
+        const Cell g = to_cell(goal, "goal");
+        const FieldParams fp = field_params ? *field_params : FieldParams::paper_table2();
+        const AStarParams ap = astar_params ? *astar_params : AStarParams{};
+        const HybridPotential which = hybrid_potential_from_string(potential);
+        py::gil_scoped_release release;
+        return plan_hybrid(occ.view(), s, g, fp, ap, which);
+      },
+      py::arg("occupancy"), py::arg("start"), py::arg("goal"), py::arg("field_params") = py::none(),
+      py::arg("astar_params") = py::none(), py::kw_only(), py::arg("potential") = "total",
+      "The paper's hybrid (Algorithm 2): the fields for `goal` (field_params, default Table 2), then "
+      "A* (astar_params) on the total potential (potential='total', the paper's) or on the "
+      "repulsive part alone ('repulsive').");
+}
+
+}  // namespace hapf::py_bind

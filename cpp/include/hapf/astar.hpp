@@ -1,0 +1,128 @@
+// A* over grid cells on a potential-weighted cost (the paper's Algorithm 2).
+//
+// References: P. E. Hart, N. J. Nilsson, B. Raphael, "A Formal Basis for the Heuristic
+// Determination of Minimum Cost Paths", IEEE TSSC 4(2), 1968;
+// ../shared/paper/hybrid-apf-paper.md, section 3.3 and Algorithm 2.
+//
+// Edge cost from cell a to its neighbour b, with step length L (1 or sqrt 2) and
+// weight lambda = potential_weight:
+//   ADDITIVE         L + lambda U(b)                  the paper's C(n, n') = g(n) + U(n') + h(n')
+//   LENGTH_WEIGHTED  L (1 + lambda U(b))              ROS Nav2 Smac 2D's form
+//   TRAPEZOID        L (1 + lambda (U(a) + U(b)) / 2) scikit-image MCP_Geometric, OMPL
+// With U >= 0 and lambda >= 0, every edge costs at least L, so the octile distance
+// (Manhattan for 4-connectivity) never overestimates and is consistent: the first
+// expansion of the goal is optimal for the chosen model. heuristic_weight w > 1
+// (weighted A*) returns a path of cost at most w times the optimum, usually faster.
+#pragma once
+
+#include "hapf/grid.hpp"
+#include "hapf/path_metrics.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace hapf {
+
+/// How the potential enters the edge cost.
+enum class CostModel {
+  ADDITIVE,         ///< L + lambda U(b).
+  LENGTH_WEIGHTED,  ///< L (1 + lambda U(b)).
+  TRAPEZOID,        ///< L (1 + lambda (U(a) + U(b)) / 2).
+};
+
+/// How an A* query ended.
+enum class AStarStatus {
+  REACHED,        ///< An optimal path (for the cost model) was found.
+  NO_PATH,        ///< The goal cannot be reached from the start.
+  START_BLOCKED,  ///< The start cell is an obstacle.
+  GOAL_BLOCKED,   ///< The goal cell is an obstacle.
+};
+
+/// Name of a status, as Python shows it.
+const char* to_string(AStarStatus status);
+/// Name of a cost model, lower case, as Python takes it ("additive", ...).
+const char* to_string(CostModel model);
+/// The cost model named `name`; throws std::invalid_argument for an unknown name.
+CostModel cost_model_from_string(const std::string& name);
+
+/// Parameters of the A* search.
+struct AStarParams {
+  CostModel cost_model = CostModel::LENGTH_WEIGHTED;  ///< Edge cost form.
+  double potential_weight = 1.0;                      ///< lambda, finite and >= 0.
+  int connectivity = 8;                               ///< 4 or 8 neighbours.
+  bool corner_cutting = false;  ///< Allow a diagonal step past blocked orthogonal neighbours.
+  double heuristic_weight = 1.0;  ///< w >= 1; above 1, weighted A* (cost <= w * optimum).
+  bool record_expanded = false;   ///< Return the mask of expanded cells.
+  bool compute_metrics = true;    ///< Fill AStarResult::metrics (needs the distance transform).
+
+  /// Throws std::invalid_argument naming the first parameter out of range.
+  void validate() const;
+};
+
+/// A path of cells, N x 2 (row, col).
+using CellPath = Eigen::Matrix<std::int64_t, Eigen::Dynamic, 2, Eigen::RowMajor>;
+
+/// The outcome of one A* query.
+struct AStarResult {
+  AStarStatus status = AStarStatus::NO_PATH;  ///< Why the search ended.
+  CellPath path;                              ///< Start to goal; empty unless REACHED.
+  double cost = 0.0;                          ///< Path cost under the model; +inf unless REACHED.
+  double length = 0.0;                        ///< Geometric length in cells; +inf unless REACHED.
+  Index expansions = 0;                       ///< Cells taken off the open list and expanded.
+  OccupancyArray expanded;                    ///< 1 where a cell was expanded, when recorded.
+  PathMetrics metrics;                        ///< Measures of `path`, when computed.
+};
+
+/// A* on one map and potential, reusing its buffers across queries. Not thread-safe: use one per thread.
+class AStarPlanner {
+ public:
+  /// Views (not copies) of occupancy, potential and optionally the distance transform, all alive while the planner is.
+  AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params = {},
+               std::optional<FieldMap> distance = std::nullopt);
+  /// Convenience: views of arrays that outlive the planner.
+  AStarPlanner(const OccupancyArray& occupancy, const FieldArray& potential,
+               const AStarParams& params = {});
+
+  /// The optimal path from start to goal; throws std::out_of_range when either is off the grid.
+  AStarResult plan(const Cell& start, const Cell& goal);
+
+  /// The current parameters.
+  const AStarParams& params() const { return params_; }
+  /// Replaces the parameters (validated).
+  void set_params(const AStarParams& params);
+  /// Rows of the map.
+  Index rows() const { return rows_; }
+  /// Columns of the map.
+  Index cols() const { return cols_; }
+
+ private:
+  struct Move {
+    int dr;
+    int dc;
+    double length;
+  };
+  double heuristic(Index cell, const Cell& goal) const;
+  bool move_allowed(Index r, Index c, const Move& m) const;
+  FieldView distance();
+
+  OccupancyMap occupancy_;
+  FieldMap potential_;
+  std::optional<FieldMap> distance_view_;
+  FieldArray distance_owned_;  // Computed on first need when no distance was given.
+  AStarParams params_;
+  Index rows_;
+  Index cols_;
+  // Search state, valid where stamp_ equals generation_: no clearing between queries.
+  std::vector<double> g_;
+  std::vector<std::int64_t> parent_;
+  std::vector<std::uint32_t> seen_;
+  std::vector<std::uint32_t> closed_;
+  std::uint32_t generation_ = 0;
+};
+
+/// One query on a new planner: the optimal path from start to goal on `potential`.
+AStarResult plan_astar(OccupancyView occupancy, FieldView potential, const Cell& start,
+                       const Cell& goal, const AStarParams& params = {});
+
+}  // namespace hapf

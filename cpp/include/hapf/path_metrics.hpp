@@ -1,0 +1,27 @@
+// Quality measures of a path on a grid: length, clearance, smoothness, potential cost, collisions.
+#pragma once
+
+#include "hapf/grid.hpp"
+
+namespace hapf {
+
+/// A path as N x 2 (row, col) points in cell coordinates (cell (r, c) has its centre at (r, c)).
+using PathArray = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
+
+/// Measures of one path; clearances and potentials are sampled at each point's nearest cell.
+struct PathMetrics {
+  double length = 0.0;          ///< Sum of segment lengths, in cells.
+  double min_clearance = 0.0;   ///< Smallest obstacle distance over the points, in cells.
+  double mean_clearance = 0.0;  ///< Mean obstacle distance over the points, in cells.
+  double smoothness = 0.0;      ///< Sum of absolute heading changes between segments, radians.
+  double potential_cost = 0.0;  ///< Line integral of U along the path (trapezoid rule per segment).
+  bool collision_free = true;   ///< No point, nor any sample every 1/4 cell along a segment, on an obstacle or off the grid.
+};
+
+/// Metrics of `path` on a map whose obstacles are the cells where `distance` is 0.
+PathMetrics path_metrics(const PathArray& path, FieldView distance, FieldView potential);
+
+/// True when every point of `path` and every sample every 1/4 cell along its segments is a free cell.
+bool path_collision_free(const PathArray& path, FieldView distance);
+
+}  // namespace hapf

@@ -1,0 +1,85 @@
+#include "hapf/path_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace hapf {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Nearest cell of a point, or {-1, -1} when the point is off the grid or NaN.
+Cell nearest_cell(double row, double col, Index rows, Index cols) {
+  const double r = std::round(row);
+  const double c = std::round(col);
+  if (!(r >= 0.0 && r < static_cast<double>(rows) && c >= 0.0 && c < static_cast<double>(cols))) {
+    return {-1, -1};
+  }
+  return {static_cast<Index>(r), static_cast<Index>(c)};
+}
+
+bool free_at(double row, double col, FieldView distance) {
+  const Cell cell = nearest_cell(row, col, distance.rows(), distance.cols());
+  return cell.row >= 0 && distance(cell.row, cell.col) > 0.0;
+}
+
+}  // namespace
+
+bool path_collision_free(const PathArray& path, FieldView distance) {
+  for (Index i = 0; i < path.rows(); ++i) {
+    if (!free_at(path(i, 0), path(i, 1), distance)) return false;
+    if (i == 0) continue;
+    const double dr = path(i, 0) - path(i - 1, 0);
+    const double dc = path(i, 1) - path(i - 1, 1);
+    // Four samples per cell of segment length: a segment cannot skip over a whole cell.
+    const auto samples = static_cast<Index>(std::ceil(4.0 * std::hypot(dr, dc)));
+    for (Index k = 1; k < samples; ++k) {
+      const double t = static_cast<double>(k) / static_cast<double>(samples);
+      if (!free_at(path(i - 1, 0) + t * dr, path(i - 1, 1) + t * dc, distance)) return false;
+    }
+  }
+  return true;
+}
+
+PathMetrics path_metrics(const PathArray& path, FieldView distance, FieldView potential) {
+  if (distance.rows() != potential.rows() || distance.cols() != potential.cols()) {
+    throw std::invalid_argument("path_metrics: distance and potential shapes differ");
+  }
+  PathMetrics m;
+  if (path.rows() == 0) return m;
+  m.collision_free = path_collision_free(path, distance);
+  const auto sample = [&](FieldView field, Index i) {
+    const Cell c = nearest_cell(path(i, 0), path(i, 1), field.rows(), field.cols());
+    return c.row >= 0 ? field(c.row, c.col) : std::numeric_limits<double>::quiet_NaN();
+  };
+  double clearance_sum = 0.0;
+  m.min_clearance = std::numeric_limits<double>::infinity();
+  double previous_heading = 0.0;
+  bool have_heading = false;
+  for (Index i = 0; i < path.rows(); ++i) {
+    const double d = sample(distance, i);
+    m.min_clearance = std::min(m.min_clearance, d);
+    clearance_sum += d;
+    if (i == 0) continue;
+    const double dr = path(i, 0) - path(i - 1, 0);
+    const double dc = path(i, 1) - path(i - 1, 1);
+    const double step = std::hypot(dr, dc);
+    if (step == 0.0) continue;  // A repeated point has no heading.
+    m.length += step;
+    m.potential_cost += step * 0.5 * (sample(potential, i - 1) + sample(potential, i));
+    const double heading = std::atan2(dr, dc);
+    if (have_heading) {
+      double turn = std::fabs(heading - previous_heading);
+      if (turn > kPi) turn = 2.0 * kPi - turn;  // The short way round.
+      m.smoothness += turn;
+    }
+    previous_heading = heading;
+    have_heading = true;
+  }
+  m.mean_clearance = clearance_sum / static_cast<double>(path.rows());
+  return m;
+}
+
+}  // namespace hapf

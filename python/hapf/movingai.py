@@ -1,0 +1,191 @@
+"""Moving AI Lab grid benchmark files: ``.map`` grids and ``.map.scen`` scenarios.
+
+Format and semantics as documented with the benchmark (N. Sturtevant, "Benchmarks for
+Grid-Based Pathfinding", IEEE TCIAIG 4(2), 2012): 8-connected octile grids, straight
+steps 1, diagonal steps sqrt 2, no corner cutting. Ground (``.``, ``G``) and swamp
+(``S``) form one passable class; water (``W``) is its own class, reachable only from
+water; ``@``, ``O`` and trees (``T``) are obstacles. Scenario coordinates are (x, y) =
+(col, row) with the origin top-left; hapf converts them to (row, col).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+import hapf_cpp
+
+#: Characters of the land class (ground and swamp), passable to each other at normal cost.
+LAND = ".GS"
+#: Characters of the water class.
+WATER = "W"
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One scenario row: a start and goal (row, col) with the published optimal length."""
+
+    bucket: int
+    map_name: str
+    width: int
+    height: int
+    start: tuple[int, int]
+    goal: tuple[int, int]
+    optimal_length: float
+
+
+def read_map_text(path: str | Path) -> np.ndarray:
+    """The map's characters as an (H, W) array of single-character strings."""
+    path = Path(path)
+    lines = path.read_text().splitlines()
+    header: dict[str, str] = {}
+    index = 0
+    while index < len(lines) and lines[index].strip() != "map":
+        parts = lines[index].split()
+        if len(parts) == 2:
+            header[parts[0]] = parts[1]
+        elif parts:
+            raise ValueError(f"{path}: malformed header line {index + 1}: {lines[index]!r}")
+        index += 1
+    if index == len(lines):
+        raise ValueError(f"{path}: no 'map' line")
+    for key in ("type", "height", "width"):
+        if key not in header:
+            raise ValueError(f"{path}: header has no '{key}'")
+    try:
+        height, width = int(header["height"]), int(header["width"])
+    except ValueError:
+        raise ValueError(f"{path}: height and width must be integers") from None
+    if height <= 0 or width <= 0:
+        raise ValueError(f"{path}: height and width must be positive, got {height} x {width}")
+    rows = lines[index + 1 : index + 1 + height]
+    if len(rows) != height:
+        raise ValueError(f"{path}: header says {height} rows, file has {len(rows)}")
+    for number, row in enumerate(rows):
+        if len(row) != width:
+            raise ValueError(
+                f"{path}: row {number} has {len(row)} characters, header says {width}"
+            )
+    return np.array([list(row) for row in rows], dtype="<U1")
+
+
+def read_map(path: str | Path, *, passable: str = LAND) -> np.ndarray:
+    """The (H, W) bool occupancy of a ``.map`` file: True where a cell is not ``passable``."""
+    chars = read_map_text(path)
+    return ~np.isin(chars, list(passable))
+
+
+def read_scenarios(path: str | Path) -> list[Scenario]:
+    """The rows of a ``.map.scen`` file (``version 1`` tab- or ``version 1.0`` space-separated)."""
+    path = Path(path)
+    lines = path.read_text().splitlines()
+    if not lines or not lines[0].startswith("version"):
+        raise ValueError(f"{path}: first line must be 'version ...'")
+    scenarios = []
+    for number, line in enumerate(lines[1:], start=2):
+        if not line.strip():
+            continue
+        fields = line.split("\t") if "\t" in line else line.split()
+        if len(fields) != 9:
+            raise ValueError(f"{path}: line {number} has {len(fields)} fields, expected 9")
+        try:
+            bucket, width, height = int(fields[0]), int(fields[2]), int(fields[3])
+            sx, sy, gx, gy = (int(v) for v in fields[4:8])
+            length = float(fields[8])
+        except ValueError:
+            raise ValueError(f"{path}: line {number} has a malformed number") from None
+        scenarios.append(
+            Scenario(bucket, fields[1], width, height, (sy, sx), (gy, gx), length)
+        )
+    return scenarios
+
+
+#: Files whose lengths were printed with 8 decimals from the diagonal 1.414213562 (the
+#: benchmark site's revision); the others are the HOG2 2011 revision (float32, %g or 2 decimals).
+SITE_REVISION = {
+    "arena2", "maze512-1-0", "random512-10-0", "8room_000", "Berlin_0_256", "Paris_0_1024"
+}
+
+
+def movingai_dir(repo: Path) -> Path:
+    """The vendored benchmark: $HAPF_MOVINGAI, else shared/benchmarks/movingai beside ``repo``."""
+    env = os.environ.get("HAPF_MOVINGAI")
+    if env:
+        return Path(env)
+    return repo.resolve().parent / "shared" / "benchmarks" / "movingai"
+
+
+def tolerance(map_name: str, scen_path: Path, length: float) -> float:
+    """The agreement tolerance the benchmark's README gives for a stored length."""
+    if map_name in SITE_REVISION and scen_path.parent.name != "alt":
+        return 1e-6  # double-precision sqrt 2 against 1.414213562: at most 3.2e-7
+    return 5e-3 + 1e-5 * length  # single-precision accumulation and 2-decimal printing
+
+
+@dataclass
+class Check:
+    """One scenario row compared with hapf's optimal length."""
+
+    scenario: Scenario
+    length: float
+    error: float
+    tolerance: float
+    status: str
+
+    @property
+    def agrees(self) -> bool:
+        return self.status == "REACHED" and self.error <= self.tolerance
+
+
+def check_scenarios(
+    map_path: Path, scen_path: Path, rows: list[int] | None = None
+) -> Iterator[Check]:
+    """Plan each scenario row (all, or the indices in ``rows``) with lambda = 0 and compare.
+
+    Endpoints on trees are skipped, as the benchmark README advises; endpoints in water
+    are planned in the water class, land endpoints in the land class.
+    """
+    chars = read_map_text(map_path)
+    scenarios = read_scenarios(scen_path)
+    params = hapf_cpp.AStarParams(potential_weight=0.0, compute_metrics=False)
+    zero = np.zeros(chars.shape)
+    planners: dict[str, hapf_cpp.AStarPlanner] = {}
+    for index in rows if rows is not None else range(len(scenarios)):
+        s = scenarios[index]
+        terrain = chars[s.start]
+        if terrain in LAND:
+            passable = LAND
+        elif terrain in WATER:
+            passable = WATER
+        else:
+            continue  # an endpoint on trees: outside the benchmark's semantics
+        if passable not in planners:
+            occupancy = ~np.isin(chars, list(passable))
+            planners[passable] = hapf_cpp.AStarPlanner(occupancy, zero, params)
+        result = planners[passable].plan(s.start, s.goal)
+        error = abs(result.length - s.optimal_length)
+        yield Check(s, result.length, error, tolerance(map_path.stem, scen_path, s.optimal_length),
+                    result.status.name)
+
+
+def sample_rows(scen_path: Path, count: int, seed: int = 0) -> list[int]:
+    """Every row of the hardest bucket plus a seeded random rest, ``count`` rows in all."""
+    scenarios = read_scenarios(scen_path)
+    top = max(s.bucket for s in scenarios)
+    hardest = [i for i, s in enumerate(scenarios) if s.bucket == top]
+    rest = [i for i in range(len(scenarios)) if i not in set(hardest)]
+    rng = np.random.default_rng(seed)
+    extra = rng.choice(rest, size=max(0, min(len(rest), count - len(hardest))), replace=False)
+    return sorted(hardest + [int(i) for i in extra])
+
+
+def scenario_files(root: Path) -> list[tuple[Path, Path]]:
+    """(map, scenario) pairs: every scenario file, primary and alt, with its map."""
+    pairs = []
+    for scen in sorted(root.glob("scen/*.map.scen")) + sorted(root.glob("scen/alt/*.map.scen")):
+        pairs.append((root / "maps" / scen.name.removesuffix(".scen"), scen))
+    return pairs

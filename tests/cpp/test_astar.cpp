@@ -1,0 +1,222 @@
+#include "hapf/astar.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <random>
+#include <stdexcept>
+
+namespace hapf {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const double kSqrt2 = std::sqrt(2.0);
+
+AStarParams params(CostModel model, double lambda = 1.0) {
+  AStarParams p;
+  p.cost_model = model;
+  p.potential_weight = lambda;
+  return p;
+}
+
+// An independent oracle: plain Dijkstra over the same moves and edge costs.
+double dijkstra(const OccupancyArray& occ, const FieldArray& u, Cell s, Cell t, const AStarParams& p) {
+  const Index rows = occ.rows(), cols = occ.cols();
+  std::vector<double> dist(static_cast<size_t>(rows * cols), kInf);
+  using Item = std::pair<double, Index>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  dist[static_cast<size_t>(s.row * cols + s.col)] = 0;
+  q.push({0, s.row * cols + s.col});
+  while (!q.empty()) {
+    auto [d, v] = q.top();
+    q.pop();
+    if (d > dist[static_cast<size_t>(v)]) continue;
+    const Index r = v / cols, c = v % cols;
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        if ((dr == 0 && dc == 0) || (p.connectivity == 4 && dr != 0 && dc != 0)) continue;
+        const Index nr = r + dr, nc = c + dc;
+        if (nr < 0 || nr >= rows || nc < 0 || nc >= cols || occ(nr, nc)) continue;
+        if (dr != 0 && dc != 0 && !p.corner_cutting && (occ(r + dr, c) || occ(r, c + dc))) continue;
+        const double L = (dr != 0 && dc != 0) ? kSqrt2 : 1.0;
+        const double lam = p.potential_weight;
+        double w = 0;
+        if (p.cost_model == CostModel::ADDITIVE) w = L + lam * u(nr, nc);
+        if (p.cost_model == CostModel::LENGTH_WEIGHTED) w = L * (1 + lam * u(nr, nc));
+        if (p.cost_model == CostModel::TRAPEZOID) w = L * (1 + lam * (u(r, c) + u(nr, nc)) / 2);
+        const Index n = nr * cols + nc;
+        if (d + w < dist[static_cast<size_t>(n)]) {
+          dist[static_cast<size_t>(n)] = d + w;
+          q.push({d + w, n});
+        }
+      }
+    }
+  }
+  return dist[static_cast<size_t>(t.row * cols + t.col)];
+}
+
+TEST(AStar, DiagonalOnAnEmptyGrid) {
+  const OccupancyArray occ = OccupancyArray::Zero(3, 3);
+  const FieldArray u = FieldArray::Zero(3, 3);
+  const AStarResult r = plan_astar(occ, u, {0, 0}, {2, 2}, params(CostModel::LENGTH_WEIGHTED, 0));
+  ASSERT_EQ(r.status, AStarStatus::REACHED);
+  EXPECT_DOUBLE_EQ(r.cost, 2 * kSqrt2);
+  EXPECT_DOUBLE_EQ(r.length, 2 * kSqrt2);
+  ASSERT_EQ(r.path.rows(), 3);
+  EXPECT_EQ(r.path(1, 0), 1);
+  EXPECT_EQ(r.path(1, 1), 1);
+}
+
+TEST(AStar, HandComputedCostModels) {
+  // 2 x 2, all free, U = [[1, 2], [3, 4]], from (0, 0) to (1, 1), lambda 1.
+  const OccupancyArray occ = OccupancyArray::Zero(2, 2);
+  FieldArray u(2, 2);
+  u << 1, 2, 3, 4;
+  // additive: diagonal sqrt2 + 4 beats (1 + 2) + (1 + 4) = 8.
+  EXPECT_DOUBLE_EQ(plan_astar(occ, u, {0, 0}, {1, 1}, params(CostModel::ADDITIVE)).cost, kSqrt2 + 4);
+  // length_weighted: diagonal sqrt2 * 5 = 7.07 beats 1 * 3 + 1 * 5 = 8.
+  EXPECT_DOUBLE_EQ(plan_astar(occ, u, {0, 0}, {1, 1}, params(CostModel::LENGTH_WEIGHTED)).cost,
+                   kSqrt2 * 5);
+  // trapezoid: diagonal sqrt2 * (1 + 5/2) = 4.95 beats (1 + 1.5) + (1 + 3) = 6.5.
+  EXPECT_DOUBLE_EQ(plan_astar(occ, u, {0, 0}, {1, 1}, params(CostModel::TRAPEZOID)).cost,
+                   kSqrt2 * 3.5);
+  // A heavy band across the middle row: the path pays for one crossing, as Dijkstra does.
+  FieldArray v(3, 3);
+  v << 0, 0, 0, 100, 100, 0, 0, 0, 0;
+  const OccupancyArray open = OccupancyArray::Zero(3, 3);
+  const AStarResult r = plan_astar(open, v, {2, 0}, {0, 0}, params(CostModel::ADDITIVE));
+  EXPECT_DOUBLE_EQ(r.cost, dijkstra(open, v, {2, 0}, {0, 0}, params(CostModel::ADDITIVE)));
+  EXPECT_EQ(r.status, AStarStatus::REACHED);
+}
+
+TEST(AStar, CornerCuttingRule) {
+  OccupancyArray occ = OccupancyArray::Zero(2, 2);
+  occ(0, 1) = 1;
+  occ(1, 0) = 1;
+  const FieldArray u = FieldArray::Zero(2, 2);
+  AStarParams p = params(CostModel::LENGTH_WEIGHTED, 0);
+  EXPECT_EQ(plan_astar(occ, u, {0, 0}, {1, 1}, p).status, AStarStatus::NO_PATH);
+  p.corner_cutting = true;
+  const AStarResult cut = plan_astar(occ, u, {0, 0}, {1, 1}, p);
+  EXPECT_EQ(cut.status, AStarStatus::REACHED);
+  EXPECT_DOUBLE_EQ(cut.cost, kSqrt2);
+  // One blocked neighbour is enough to forbid the diagonal without corner cutting.
+  OccupancyArray one = OccupancyArray::Zero(2, 2);
+  one(0, 1) = 1;
+  EXPECT_DOUBLE_EQ(plan_astar(one, u, {0, 0}, {1, 1}, params(CostModel::LENGTH_WEIGHTED, 0)).cost, 2.0);
+}
+
+TEST(AStar, FourConnectivityIsManhattan) {
+  AStarParams p = params(CostModel::LENGTH_WEIGHTED, 0);
+  p.connectivity = 4;
+  const AStarResult r = plan_astar(OccupancyArray::Zero(5, 7), FieldArray::Zero(5, 7), {0, 0}, {4, 6}, p);
+  EXPECT_DOUBLE_EQ(r.cost, 10.0);
+  EXPECT_EQ(r.path.rows(), 11);
+}
+
+TEST(AStar, StatusesAndStartEqualsGoal) {
+  OccupancyArray occ = OccupancyArray::Zero(3, 3);
+  occ(1, 0) = occ(1, 1) = occ(1, 2) = 1;
+  occ(0, 0) = 1;
+  const FieldArray u = FieldArray::Zero(3, 3);
+  EXPECT_EQ(plan_astar(occ, u, {0, 0}, {2, 2}).status, AStarStatus::START_BLOCKED);
+  EXPECT_EQ(plan_astar(occ, u, {2, 2}, {1, 1}).status, AStarStatus::GOAL_BLOCKED);
+  const AStarResult none = plan_astar(occ, u, {0, 2}, {2, 2});
+  EXPECT_EQ(none.status, AStarStatus::NO_PATH);
+  EXPECT_EQ(none.cost, kInf);
+  EXPECT_EQ(none.path.rows(), 0);
+  const AStarResult same = plan_astar(occ, u, {2, 1}, {2, 1});
+  EXPECT_EQ(same.status, AStarStatus::REACHED);
+  EXPECT_EQ(same.cost, 0.0);
+  EXPECT_EQ(same.path.rows(), 1);
+  EXPECT_THROW(plan_astar(occ, u, {3, 0}, {0, 0}), std::out_of_range);
+  EXPECT_THROW(plan_astar(occ, u, {0, 0}, {0, -1}), std::out_of_range);
+}
+
+TEST(AStar, PotentialAndParametersAreValidated) {
+  const OccupancyArray occ = OccupancyArray::Zero(2, 2);
+  FieldArray u = FieldArray::Zero(2, 2);
+  u(1, 1) = -1;
+  EXPECT_THROW(plan_astar(occ, u, {0, 0}, {0, 1}), std::invalid_argument);
+  u(1, 1) = std::nan("");
+  EXPECT_THROW(plan_astar(occ, u, {0, 0}, {0, 1}), std::invalid_argument);
+  OccupancyArray blocked = occ;
+  blocked(1, 1) = 1;
+  u(1, 1) = kInf;  // an obstacle may carry any value: it is never entered
+  EXPECT_NO_THROW(plan_astar(blocked, u, {0, 0}, {0, 1}));
+  EXPECT_THROW(plan_astar(occ, FieldArray::Zero(2, 3), {0, 0}, {0, 1}), std::invalid_argument);
+  AStarParams p;
+  p.connectivity = 6;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.potential_weight = -1;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.heuristic_weight = 0.5;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  EXPECT_EQ(cost_model_from_string("trapezoid"), CostModel::TRAPEZOID);
+  EXPECT_THROW(cost_model_from_string("euclid"), std::invalid_argument);
+}
+
+TEST(AStar, RandomMapsMatchDijkstraAndPlannerReuse) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 120; ++trial) {
+    const Index rows = 1 + static_cast<Index>(unit(rng) * 20);
+    const Index cols = 1 + static_cast<Index>(unit(rng) * 20);
+    OccupancyArray occ(rows, cols);
+    FieldArray u(rows, cols);
+    const double density = unit(rng) * 0.35;
+    for (Index i = 0; i < occ.size(); ++i) {
+      occ.data()[i] = unit(rng) < density;
+      u.data()[i] = trial % 4 == 0 ? 0.0 : unit(rng) * 5;
+    }
+    AStarParams p = params(static_cast<CostModel>(trial % 3), unit(rng) * 3);
+    p.connectivity = trial % 5 == 0 ? 4 : 8;
+    p.corner_cutting = trial % 7 == 0;
+    p.record_expanded = true;
+    AStarPlanner planner(occ, u, p);
+    for (int q = 0; q < 5; ++q) {
+      const Cell s{static_cast<Index>(unit(rng) * rows), static_cast<Index>(unit(rng) * cols)};
+      const Cell t{static_cast<Index>(unit(rng) * rows), static_cast<Index>(unit(rng) * cols)};
+      if (occ(s.row, s.col) || occ(t.row, t.col)) continue;
+      const AStarResult r = planner.plan(s, t);
+      const double want = dijkstra(occ, u, s, t, p);
+      SCOPED_TRACE(testing::Message() << "trial " << trial << " query " << q);
+      if (std::isinf(want)) {
+        EXPECT_EQ(r.status, AStarStatus::NO_PATH);
+      } else {
+        ASSERT_EQ(r.status, AStarStatus::REACHED);
+        EXPECT_NEAR(r.cost, want, 1e-9 * std::max(1.0, want));
+      }
+      EXPECT_EQ(r.expanded.cast<Index>().sum(), r.expansions);
+      EXPECT_LE(r.expansions, occ.size() - occ.cast<Index>().sum());
+      // A fresh planner gives the same answer as the reused one.
+      const AStarResult fresh = plan_astar(occ, u, s, t, p);
+      EXPECT_EQ(fresh.cost, r.cost);
+      EXPECT_EQ(fresh.path, r.path);
+    }
+  }
+}
+
+TEST(AStar, WeightedHeuristicIsBounded) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0, 1);
+  OccupancyArray occ(40, 40);
+  for (Index i = 0; i < occ.size(); ++i) occ.data()[i] = unit(rng) < 0.25;
+  occ(0, 0) = occ(39, 39) = 0;
+  const FieldArray u = FieldArray::Zero(40, 40);
+  AStarParams p = params(CostModel::LENGTH_WEIGHTED, 0);
+  const AStarResult optimal = plan_astar(occ, u, {0, 0}, {39, 39}, p);
+  ASSERT_EQ(optimal.status, AStarStatus::REACHED);  // the seeded map has a path
+  p.heuristic_weight = 2.0;
+  const AStarResult weighted = plan_astar(occ, u, {0, 0}, {39, 39}, p);
+  ASSERT_EQ(weighted.status, AStarStatus::REACHED);
+  EXPECT_GE(weighted.cost, optimal.cost - 1e-12);
+  EXPECT_LE(weighted.cost, 2.0 * optimal.cost + 1e-12);
+}
+
+}  // namespace
+}  // namespace hapf

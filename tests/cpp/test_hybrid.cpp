@@ -1,0 +1,46 @@
+#include "hapf/hybrid.hpp"
+
+#include "hapf/paper_maps.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hapf {
+namespace {
+
+TEST(Hybrid, ReachesBothPaperMapsUnderEveryModel) {
+  for (int n : {1, 2}) {
+    const PaperMap m = paper_map(n);
+    for (CostModel model : {CostModel::ADDITIVE, CostModel::LENGTH_WEIGHTED, CostModel::TRAPEZOID}) {
+      for (HybridPotential pot : {HybridPotential::TOTAL, HybridPotential::REPULSIVE}) {
+        AStarParams p;
+        p.cost_model = model;
+        const HybridResult r = plan_hybrid(m.grid.occupancy(), m.start, m.goal,
+                                           FieldParams::paper_table2(), p, pot);
+        SCOPED_TRACE(testing::Message() << "map " << n << " " << to_string(model) << " "
+                                        << to_string(pot));
+        ASSERT_EQ(r.search.status, AStarStatus::REACHED);
+        EXPECT_TRUE(r.search.metrics.collision_free);
+        EXPECT_EQ(r.search.path(0, 0), m.start.row);
+        EXPECT_EQ(r.search.path(r.search.path.rows() - 1, 1), m.goal.col);
+        // 8-connected: consecutive cells are neighbours.
+        for (Index i = 1; i < r.search.path.rows(); ++i) {
+          EXPECT_LE(std::abs(r.search.path(i, 0) - r.search.path(i - 1, 0)), 1);
+          EXPECT_LE(std::abs(r.search.path(i, 1) - r.search.path(i - 1, 1)), 1);
+        }
+      }
+    }
+  }
+}
+
+TEST(Hybrid, PotentialChoiceNames) {
+  EXPECT_EQ(hybrid_potential_from_string("repulsive"), HybridPotential::REPULSIVE);
+  EXPECT_THROW(hybrid_potential_from_string("attractive"), std::invalid_argument);
+  const PaperMap m = paper_map(1);
+  EXPECT_THROW(plan_hybrid(m.grid.occupancy(), {400, 0}, m.goal), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace hapf
