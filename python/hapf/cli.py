@@ -1,11 +1,27 @@
-"""The ``hapf`` command line."""
+"""The ``hapf`` command line: reproduce, plan, fields, scenarios, sweep."""
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
+
+EXAMPLES = {
+    "reproduce": "example: hapf reproduce --out results",
+    "plan": "example: hapf plan map2 --method hybrid --cost-model additive --plot plan.png\n"
+            "         hapf plan maps/narrow.yaml --start 20,10 --goal 80,140 --json",
+    "fields": "example: hapf fields map1 --preset table1 --out results/fields",
+    "scenarios": "example: hapf scenarios ../shared/benchmarks/movingai/scen/arena2.map.scen",
+    "sweep": "example: hapf sweep --maps map1 map2 --methods apf hybrid "
+             "--param potential_weight=0,0.5,1 --out sweep.csv",
+}
+
+
+class UserError(Exception):
+    """A mistake in the command line's input: one line, exit status 2."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -15,29 +31,242 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def _reproduce(args: argparse.Namespace) -> int:
-    from hapf.plotting import paper_field_figures
+def _cell(text: str) -> tuple[int, int]:
+    """'row,col' as a cell."""
+    try:
+        row, col = (int(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected ROW,COL integers, got {text!r}") from None
+    return row, col
 
-    for path in paper_field_figures(args.out, number=1):
+
+def _value(text: str) -> Any:
+    """A parameter value: a number or bool where it reads as one, else the string."""
+    if text.lower() in ("true", "false"):
+        return text.lower() == "true"
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
+
+
+def _param(text: str) -> tuple[str, list[Any]]:
+    """'name=v1,v2,...' as (name, [values])."""
+    name, sep, values = text.partition("=")
+    if not sep or not name or not values:
+        raise argparse.ArgumentTypeError(f"expected NAME=V1[,V2...], got {text!r}")
+    return name.strip(), [_value(v.strip()) for v in values.split(",")]
+
+
+def _load(spec: str) -> tuple[Any, tuple[int, int] | None, tuple[int, int] | None]:
+    from hapf import experiments
+
+    return experiments.resolve_map(spec)
+
+
+def _plan_params(args: argparse.Namespace) -> dict[str, Any]:
+    params: dict[str, Any] = {}
+    for key in ("cost_model", "potential_weight", "potential", "connectivity", "heuristic_weight",
+                "step", "max_iterations", "goal_tolerance", "sampling"):
+        value = getattr(args, key, None)
+        if value is not None:
+            params[key] = value
+    if args.corner_cutting:
+        params["corner_cutting"] = True
+    if args.preset:
+        params["fields"] = args.preset
+    for name, values in args.param or []:
+        if len(values) != 1:
+            raise UserError(f"--param {name} takes one value in 'plan', got {len(values)}")
+        params[name] = values[0]
+    return params
+
+
+def _reproduce(args: argparse.Namespace) -> int:
+    from hapf import experiments
+
+    for path in experiments.reproduce(args.out, show_expanded=args.expanded):
+        print(path)
+    return 0
+
+
+def _plan(args: argparse.Namespace) -> int:
+    from hapf import experiments
+
+    grid, start, goal = _load(args.map)
+    start = args.start or start
+    goal = args.goal or goal
+    if start is None or goal is None:
+        raise UserError(f"{args.map}: give --start and --goal (no scenario beside the map)")
+    outcome = experiments.run(grid, start, goal, args.method, _plan_params(args), map_name=args.map)
+    row = outcome.row
+    if args.plot:
+        _plot_plan(grid, start, goal, outcome, args)
+    if args.json:
+        row = dict(row, path=outcome.result.path.tolist())
+        print(json.dumps(row))
+    else:
+        length = "-" if row["path_length"] is None else f"{row['path_length']:.2f}"
+        clearance = "-" if row["min_clearance"] is None else f"{row['min_clearance']:.2f}"
+        print(f"{row['variant']} on {args.map} {tuple(start)} -> {tuple(goal)}: {row['status']}, "
+              f"length {length}, min clearance {clearance}, {row['time_ms']:.1f} ms")
+    return 0 if row["reached"] else 1
+
+
+def _plot_plan(grid: Any, start: Any, goal: Any, outcome: Any, args: argparse.Namespace) -> None:
+    import matplotlib.pyplot as plt
+
+    from hapf import plotting
+
+    fig, ax = plt.subplots(figsize=(7, 4.8))
+    plotting.plot_map(grid.occupancy, start, goal, ax=ax)
+    plotting.plot_path(outcome.result.path, ax=ax, label=outcome.row["variant"])
+    ax.set_title(f"{args.map}: {outcome.row['variant']}, {outcome.row['status']}")
+    ax.legend(loc="best", fontsize=8)
+    plotting.save_figure(fig, args.plot)
+
+
+def _fields(args: argparse.Namespace) -> int:
+    import matplotlib.pyplot as plt
+
+    import hapf_cpp
+    from hapf import plotting
+
+    grid, _, goal = _load(args.map)
+    goal = args.goal or goal
+    if goal is None:
+        raise UserError(f"{args.map}: give --goal (no scenario beside the map)")
+    params = (hapf_cpp.FieldParams.paper_table1() if args.preset == "table1"
+              else hapf_cpp.FieldParams.paper_table2())
+    fields = hapf_cpp.compute_fields(grid.occupancy, goal, params)
+    name = Path(args.map).stem
+    for field in ("repulsive", "attractive", "total"):
+        fig = plt.figure(figsize=(8, 6))
+        ax = fig.add_subplot(projection="3d")
+        plotting.plot_field_surface(getattr(fields, field), ax=ax,
+                                    title=f"{field.capitalize()} potential - {name}")
+        print(plotting.save_figure(fig, Path(args.out) / f"{name}_{field}.png"))
+    return 0
+
+
+def _scenarios(args: argparse.Namespace) -> int:
+    import time
+
+    from hapf import movingai
+
+    scen = Path(args.scen)
+    if not scen.is_file():
+        raise UserError(f"{scen}: no such scenario file")
+    map_path = Path(args.map) if args.map else movingai.map_for_scenarios(scen)
+    start = time.perf_counter()
+    checks = list(movingai.check_scenarios(map_path, scen))
+    seconds = time.perf_counter() - start
+    agree = sum(c.agrees for c in checks)
+    worst = max((c.error for c in checks), default=0.0)
+    if args.json:
+        print(json.dumps([{"start": list(c.scenario.start), "goal": list(c.scenario.goal),
+                           "optimal_length": c.scenario.optimal_length, "length": c.length,
+                           "error": c.error, "agrees": c.agrees} for c in checks]))
+    else:
+        print(f"{scen.name}: {agree}/{len(checks)} agree with the published optimal length "
+              f"(max |diff| {worst:.3g}), {1e3 * seconds / max(1, len(checks)):.2f} ms per query")
+    return 0 if agree == len(checks) else 1
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from hapf import experiments
+
+    grid = dict(args.param or [])
+    pairs = list(zip(args.start, args.goal)) if args.start else None
+    if args.start and len(args.start) != len(args.goal or []):
+        raise UserError("give as many --goal as --start")
+    tasks = experiments.sweep_tasks(args.maps, args.methods, grid, pairs)
+    rows = list(experiments.sweep(tasks, workers=args.workers, progress=not args.quiet))
+    out = Path(args.out)
+    for path in experiments.write_rows(rows, out.with_suffix("")):
         print(path)
     return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The parser for ``hapf`` and its subcommands."""
+    from hapf import experiments, maps
+
     parser = _Parser(
         prog="hapf",
         description="Path planning on occupancy grids with artificial potential fields.",
+        epilog="Cells are ROW,COL. Maps are a built-in name (" + ", ".join(maps.BUILTIN_NAMES)
+        + ") or a file (.yaml, .png/.pgm, .map, .npy).",
     )
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    reproduce = sub.add_parser(
-        "reproduce",
-        help="regenerate the paper's figures",
-        description="Write the paper's field figures of map 1 (Figs. 1-3) as PNG.",
-        epilog="example: hapf reproduce --out results",
-    )
-    reproduce.add_argument("--out", type=Path, default=Path("results"), help="output folder")
-    reproduce.set_defaults(run=_reproduce)
+    fmt = argparse.RawDescriptionHelpFormatter
+
+    p = sub.add_parser("reproduce", help="regenerate the paper's figures and results table",
+                       description="Write the paper's Figs. 1-8 and results.md/.csv/.json.",
+                       epilog=EXAMPLES["reproduce"], formatter_class=fmt)
+    p.add_argument("--out", type=Path, default=Path("results"), help="output folder")
+    p.add_argument("--expanded", action="store_true", help="shade A*'s expanded cells")
+    p.set_defaults(run=_reproduce)
+
+    p = sub.add_parser("plan", help="plan one path", epilog=EXAMPLES["plan"], formatter_class=fmt,
+                       description="Plan one path and print its outcome (exit 1 if not reached).")
+    p.add_argument("map", help="built-in map name or map file")
+    p.add_argument("--start", type=_cell, help="ROW,COL (default: the map's scenario)")
+    p.add_argument("--goal", type=_cell, help="ROW,COL (default: the map's scenario)")
+    p.add_argument("--method", choices=experiments.METHODS, default="hybrid")
+    p.add_argument("--cost-model", dest="cost_model",
+                   choices=("additive", "length_weighted", "trapezoid"))
+    p.add_argument("--potential-weight", dest="potential_weight", type=float)
+    p.add_argument("--potential", choices=("total", "repulsive"))
+    p.add_argument("--preset", choices=("table1", "table2"),
+                   help="field parameters (default: table1 for apf, table2 for hybrid)")
+    p.add_argument("--connectivity", type=int, choices=(4, 8))
+    p.add_argument("--corner-cutting", dest="corner_cutting", action="store_true")
+    p.add_argument("--heuristic-weight", dest="heuristic_weight", type=float)
+    p.add_argument("--step", type=float)
+    p.add_argument("--max-iterations", dest="max_iterations", type=int)
+    p.add_argument("--goal-tolerance", dest="goal_tolerance", type=float)
+    p.add_argument("--sampling", choices=("nearest", "bilinear"))
+    p.add_argument("--param", type=_param, action="append", metavar="NAME=VALUE",
+                   help="any other parameter, e.g. repulsive_gain=500")
+    p.add_argument("--plot", type=Path, metavar="FILE", help="draw the path into a PNG")
+    p.add_argument("--json", action="store_true", help="print the result row as JSON")
+    p.set_defaults(run=_plan)
+
+    p = sub.add_parser("fields", help="plot a map's potential fields", epilog=EXAMPLES["fields"],
+                       formatter_class=fmt,
+                       description="Write the repulsive, attractive and total fields as 3-D PNGs.")
+    p.add_argument("map", help="built-in map name or map file")
+    p.add_argument("--goal", type=_cell, help="ROW,COL (default: the map's scenario)")
+    p.add_argument("--preset", choices=("table1", "table2"), default="table1")
+    p.add_argument("--out", type=Path, default=Path("results"), help="output folder")
+    p.set_defaults(run=_fields)
+
+    p = sub.add_parser("scenarios", help="check a MovingAI .scen against its optimal lengths",
+                       epilog=EXAMPLES["scenarios"], formatter_class=fmt,
+                       description="Plan every scenario row with lambda 0 and compare with the "
+                                   "published optimal length (exit 1 on a disagreement).")
+    p.add_argument("scen", help="the .scen file")
+    p.add_argument("--map", help="the map (default: ../maps/<name>.map beside the scen, or "
+                                 "the file the scenario names next to it)")
+    p.add_argument("--json", action="store_true", help="print every row as JSON")
+    p.set_defaults(run=_scenarios)
+
+    p = sub.add_parser("sweep", help="run maps x pairs x methods x a parameter grid",
+                       epilog=EXAMPLES["sweep"], formatter_class=fmt,
+                       description="One row per run into CSV and JSON, runs spread over all cores.")
+    p.add_argument("--maps", nargs="+", required=True, help="built-in names or map files")
+    p.add_argument("--methods", nargs="+", choices=experiments.METHODS, default=["hybrid"])
+    p.add_argument("--start", type=_cell, action="append", help="ROW,COL (repeat for pairs)")
+    p.add_argument("--goal", type=_cell, action="append", help="ROW,COL, one per --start")
+    p.add_argument("--param", type=_param, action="append", metavar="NAME=V1,V2",
+                   help="a parameter and its values; the grid is every combination")
+    p.add_argument("--workers", type=int, help="processes (default: every core)")
+    p.add_argument("--out", type=Path, default=Path("sweep.csv"), help="CSV path (JSON beside it)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=_sweep)
     return parser
 
 
@@ -46,8 +275,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.run(args))
-    except (ValueError, IndexError, TypeError, OSError) as error:
-        print(f"hapf {args.command}: error: {error}", file=sys.stderr)
+    except ModuleNotFoundError as error:
+        print(f"hapf {args.command}: error: {error.name} is not installed "
+              "(pip install 'hapf[plot]' for figures)", file=sys.stderr)
+        return 2
+    except (UserError, ValueError, IndexError, TypeError, OSError) as error:
+        message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        print(f"hapf {args.command}: error: {message}", file=sys.stderr)
         return 2
 
 

@@ -141,21 +141,52 @@ class Check:
         return self.status == "REACHED" and self.error <= self.tolerance
 
 
+def map_for_scenarios(scen_path: str | Path) -> Path:
+    """The map of a scenario file: ``maps/<name>`` in the file's folder or up to two folders
+    above it (the benchmark's layout), else the file named in its first row beside it."""
+    scen_path = Path(scen_path)
+    name = scen_path.name.removesuffix(".scen")
+    for folder in [scen_path.parent, *list(scen_path.parents)[:3]]:
+        for candidate in (folder / "maps" / name, folder / name):
+            if candidate.is_file():
+                return candidate
+    rows = read_scenarios(scen_path)
+    if rows:
+        named = scen_path.parent / Path(rows[0].map_name).name
+        if named.is_file():
+            return named
+    raise ValueError(f"{scen_path}: cannot find its map; pass it explicitly")
+
+
 def check_scenarios(
     map_path: Path, scen_path: Path, rows: list[int] | None = None
 ) -> Iterator[Check]:
     """Plan each scenario row (all, or the indices in ``rows``) with lambda = 0 and compare.
 
-    Endpoints on trees are skipped, as the benchmark README advises; endpoints in water
-    are planned in the water class, land endpoints in the land class.
+    On a ``.map``, endpoints on trees are skipped, as the benchmark README advises, and
+    endpoints in water are planned in the water class, land endpoints in the land class.
+    Any other map file (``hapf.load_map``) has one class: its free cells.
     """
-    chars = read_map_text(map_path)
+    map_path, scen_path = Path(map_path), Path(scen_path)
+    if map_path.suffix == ".map":
+        chars = read_map_text(map_path)
+    else:
+        from hapf.maps import load_map
+
+        chars = np.where(load_map(map_path).occupancy, "@", ".")
     scenarios = read_scenarios(scen_path)
     params = hapf_cpp.AStarParams(potential_weight=0.0, compute_metrics=False)
     zero = np.zeros(chars.shape)
     planners: dict[str, hapf_cpp.AStarPlanner] = {}
     for index in rows if rows is not None else range(len(scenarios)):
         s = scenarios[index]
+        if (s.height, s.width) != chars.shape:
+            raise ValueError(f"{scen_path}: row {index + 2} is for a {s.width} x {s.height} map, "
+                             f"but {map_path.name} is {chars.shape[1]} x {chars.shape[0]}")
+        for cell, what in ((s.start, "start"), (s.goal, "goal")):
+            if not (0 <= cell[0] < chars.shape[0] and 0 <= cell[1] < chars.shape[1]):
+                raise IndexError(f"{scen_path}: row {index + 2}: {what} {cell} is off the "
+                                 f"{chars.shape[0]} x {chars.shape[1]} map {map_path.name}")
         terrain = chars[s.start]
         if terrain in LAND:
             passable = LAND

@@ -143,3 +143,53 @@ def paper_field_figures(
         plot_field_surface(getattr(fields, name), ax=ax, title=caption)
         written.append(save_figure(fig, out_dir / f"fig{index}_{name}_map{number}.png"))
     return written
+
+
+def outcome_caption(caption: str, status: str) -> str:
+    """The paper's caption with the outcome as it happened: Successful, or why not."""
+    if status == "REACHED":
+        return f"{caption}: Successful"
+    if status in ("LOCAL_MINIMUM", "OSCILLATION"):
+        return f"{caption}: Stuck in Local Minima ({status})"
+    return f"{caption}: Failed ({status})"
+
+
+def plot_path(
+    path: np.ndarray, *, ax: Axes, color: str = "tab:blue", label: str | None = None
+) -> Axes:
+    """Draw an (N, 2) path of (row, col) points over a map drawn by :func:`plot_map`."""
+    path = np.asarray(path, dtype=float)
+    if path.ndim != 2 or path.shape[1] != 2:
+        raise ValueError(f"path must have shape (N, 2), got {path.shape}")
+    ax.plot(path[:, 1], path[:, 0], "-", color=color, linewidth=2, label=label)
+    return ax
+
+
+def trajectory_figure(
+    paper: hapf_cpp.PaperMap,
+    outcome: Any,
+    path: str | Path,
+    *,
+    caption: str,
+    method_text: str,
+    show_expanded: bool = False,
+) -> Path:
+    """Write one trajectory figure (the paper's Figs. 4-8): the map, start, goal, the path,
+    the trap marked where a run stopped short, and optionally A*'s expanded cells."""
+    import matplotlib.pyplot as plt
+
+    result = outcome.result
+    status = outcome.row["status"]
+    fig, ax = plt.subplots(figsize=(7, 4.8))
+    plot_map(paper.occupancy, paper.start, paper.goal, ax=ax)
+    expanded = getattr(result, "expanded", None)
+    if show_expanded and expanded is not None:
+        overlay = np.ma.masked_where(~expanded, np.ones(expanded.shape))
+        ax.imshow(overlay, cmap="Blues", alpha=0.25, vmin=0, vmax=1.5, interpolation="nearest")
+    plot_path(result.path, ax=ax, label=method_text)
+    if status != "REACHED" and len(result.path):
+        row, col = result.path[-1]
+        ax.plot(col, row, "X", color="tab:red", markersize=14, label=f"stopped: {status}")
+    ax.set_title(outcome_caption(caption, status), fontsize=10)
+    ax.legend(loc="best", fontsize=8)
+    return save_figure(fig, path)

@@ -1,29 +1,90 @@
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 
-from hapf.cli import main
+import pytest
+
+from hapf import maps
+from hapf.cli import EXAMPLES, main
 
 
-def test_reproduce_writes_the_field_figures(tmp_path):
+def hapf_cli(*args):
+    return subprocess.run([sys.executable, "-m", "hapf", *args], capture_output=True, text=True)
+
+
+def test_reproduce_end_to_end(tmp_path):
     out = tmp_path / "results"
-    assert main(["reproduce", "--out", str(out)]) == 0
-    assert sorted(p.name for p in out.iterdir()) == [
-        "fig1_repulsive_map1.png",
-        "fig2_attractive_map1.png",
-        "fig3_total_map1.png",
-        "map1.png",
-    ]
+    done = hapf_cli("reproduce", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    names = {p.name for p in out.iterdir()}
+    assert len([n for n in names if n.startswith("fig")]) == 8
+    assert {"results.md", "results.csv", "results.json"} <= names
+    statuses = {(r["map"], r["variant"]): r["status"]
+                for r in json.loads((out / "results.json").read_text())}
+    assert statuses[("map1", "apf")] == "REACHED"
+    assert statuses[("map2", "apf")] in ("LOCAL_MINIMUM", "OSCILLATION")
+    assert all(s == "REACHED" for (_, v), s in statuses.items() if v.startswith("hybrid"))
 
 
-def test_python_dash_m_and_usage_errors(tmp_path):
-    ok = subprocess.run(
-        [sys.executable, "-m", "hapf", "reproduce", "--help"], capture_output=True, text=True
-    )
-    assert ok.returncode == 0 and "example: hapf reproduce" in ok.stdout
-    bad = subprocess.run(
-        [sys.executable, "-m", "hapf", "no-such-command"], capture_output=True, text=True
-    )
-    assert bad.returncode == 2
-    assert len(bad.stderr.strip().splitlines()) == 1 and "Traceback" not in bad.stderr
+@pytest.mark.parametrize("name", maps.BUILTIN_NAMES)
+def test_plan_on_every_shipped_map(repo, tmp_path, name, capsys):
+    path = repo / "maps" / f"{name}.yaml"
+    plot = tmp_path / f"{name}.png"
+    assert main(["plan", str(path), "--method", "hybrid", "--potential", "repulsive",
+                 "--json", "--plot", str(plot)]) == 0
+    row = json.loads(capsys.readouterr().out)
+    assert row["status"] == "REACHED" and len(row["path"]) >= 2 and plot.is_file()
+    # The built-in name gives the same plan as the file.
+    assert main(["plan", name, "--potential", "repulsive", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["path"] == row["path"]
+
+
+def test_plan_apf_trapped_exits_1(capsys):
+    assert main(["plan", "map2", "--method", "apf"]) == 1
+    out = capsys.readouterr().out
+    assert "OSCILLATION" in out or "LOCAL_MINIMUM" in out
+
+
+def test_sweep_on_a_tiny_grid(tmp_path):
+    out = tmp_path / "sweep.csv"
+    done = hapf_cli("sweep", "--maps", "open", "narrow", "--methods", "astar", "hybrid",
+                    "--param", "potential_weight=0,2", "--workers", "2", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    rows = json.loads(out.with_suffix(".json").read_text())
+    assert len(rows) == 8 and all(r["status"] == "REACHED" for r in rows)
+    assert out.read_text().count("\n") == 9  # header + 8 rows
+
+
+def test_fields_and_scenarios(repo, tmp_path, capsys):
+    assert main(["fields", "u_trap", "--out", str(tmp_path)]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "u_trap_attractive.png", "u_trap_repulsive.png", "u_trap_total.png"]
+    assert main(["scenarios", str(repo / "maps" / "map1.scen")]) == 0
+    assert "1/1 agree" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["plan", "no_such_map"],
+        ["plan", "map1", "--start", "999,0"],
+        ["plan", "map1", "--start", "1.5,2"],
+        ["plan", "map1", "--param", "repulsive_gain=-3"],
+        ["plan", "map1", "--param", "colour=red"],
+        ["scenarios", "missing.scen"],
+        ["sweep", "--maps", "map1", "--param", "potential_weight"],
+        ["no-such-command"],
+    ],
+)
+def test_user_errors_are_one_line_and_exit_2(args):
+    done = hapf_cli(*args)
+    assert done.returncode == 2, (done.stdout, done.stderr)
+    assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr
+
+
+@pytest.mark.parametrize("command", sorted(EXAMPLES))
+def test_help_has_an_example(command):
+    done = hapf_cli(command, "--help")
+    assert done.returncode == 0 and "example: hapf " + command in done.stdout

@@ -1,0 +1,276 @@
+"""Map files in and out: ROS map_server YAML + image, plain images, MovingAI ``.map``, ``.npy``.
+
+Every loader returns a :class:`hapf.GridMap` (obstacle = True). Images keep their row
+order: grid row 0 is the image's top row, as numpy and matplotlib show it. (A ROS map
+frame has y pointing up from the bottom-left pixel; hapf's grid y grows with the row.)
+
+Image decoding is Pillow's and YAML parsing PyYAML's; hapf only interprets the values.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import hapf_cpp
+from hapf import movingai
+
+#: What a cell between the ROS free and occupied thresholds becomes.
+UNKNOWN_CHOICES = ("occupied", "free")
+#: Pixel values written for free and occupied cells (the map_server convention).
+ROS_FREE, ROS_OCCUPIED = 254, 0
+_IMAGE_SUFFIXES = {".png", ".pgm", ".bmp", ".tif", ".tiff", ".jpg", ".jpeg", ".gif"}
+_ROS_REQUIRED = ("image", "resolution", "origin", "occupied_thresh", "free_thresh")
+_ROS_MODES = ("trinary", "scale", "raw")
+
+
+def load_map(
+    path: str | os.PathLike[str],
+    *,
+    unknown: str = "occupied",
+    threshold: float = 0.5,
+    passable: str = movingai.LAND,
+) -> hapf_cpp.GridMap:
+    """Read a map file, by its suffix:
+
+    - ``.yaml``/``.yml``: ROS map_server metadata and its image; ``unknown`` says what cells
+      between the free and occupied thresholds become ("occupied", the safe default, or "free").
+    - ``.png``, ``.pgm`` and other images: dark is obstacle, a pixel below ``threshold`` * 255.
+    - ``.map``: MovingAI grid; cells outside ``passable`` are obstacles.
+    - ``.npy``: a 2-D bool or integer array, nonzero = obstacle.
+
+    A malformed file raises ValueError naming the file and the problem.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"{path}: no such map file")
+    suffix = path.suffix.lower()
+    if suffix in (".yaml", ".yml"):
+        return _load_ros(path, unknown)
+    if suffix in _IMAGE_SUFFIXES:
+        if not 0.0 < threshold <= 1.0:
+            raise ValueError(f"threshold must be in (0, 1], got {threshold}")
+        return hapf_cpp.GridMap(_read_gray(path) < threshold * 255.0)
+    if suffix == ".map":
+        return hapf_cpp.GridMap(movingai.read_map(path, passable=passable))
+    if suffix == ".npy":
+        return hapf_cpp.GridMap(_read_npy(path))
+    raise ValueError(f"{path}: unknown map format {suffix!r} (use .yaml, an image, .map or .npy)")
+
+
+def load_scenarios(path: str | os.PathLike[str]) -> list[movingai.Scenario]:
+    """The rows of a MovingAI ``.scen`` file, start and goal as (row, col)."""
+    return movingai.read_scenarios(path)
+
+
+def save_map(grid: hapf_cpp.GridMap, path: str | os.PathLike[str]) -> Path:
+    """Write a grid: ``.yaml`` writes the ROS pair (YAML + PGM beside it), ``.npy`` a bool
+    array, ``.png``/``.pgm`` the image alone. Files are written atomically."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    pixels = np.where(grid.occupancy, ROS_OCCUPIED, ROS_FREE).astype(np.uint8)
+    if suffix in (".yaml", ".yml"):
+        image = path.with_suffix(".pgm")
+        _write_image(pixels, image)
+        origin_x, origin_y = grid.origin
+        text = (
+            f"image: {image.name}\n"
+            f"resolution: {grid.resolution!r}\n"
+            f"origin: [{origin_x!r}, {origin_y!r}, 0.0]\n"
+            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n"
+        )
+        atomic_write(path, lambda f: f.write(text.encode()))
+    elif suffix == ".npy":
+        occupancy = np.array(grid.occupancy)
+        atomic_write(path, lambda f: np.save(f, occupancy))
+    elif suffix in (".png", ".pgm"):
+        _write_image(pixels, path)
+    else:
+        raise ValueError(f"{path}: cannot write {suffix!r} (use .yaml, .npy, .png or .pgm)")
+    return path
+
+
+def atomic_write(path: Path, write: Callable[[Any], object]) -> None:
+    """Write a file through ``write(binary_file)`` to a temporary file, then rename it in place."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def _write_image(pixels: np.ndarray, path: Path) -> None:
+    from PIL import Image
+
+    image = Image.fromarray(pixels, mode="L")
+    fmt = "PPM" if path.suffix.lower() == ".pgm" else "PNG"
+    atomic_write(path, lambda f: image.save(f, format=fmt))
+
+
+def _read_gray(path: Path) -> np.ndarray:
+    """The image as float grey levels 0-255 (colour averaged over channels, as map_server does)."""
+    from PIL import Image, UnidentifiedImageError
+
+    try:
+        with Image.open(path) as image:
+            image.load()
+            if image.mode in ("I", "I;16", "F"):
+                raise ValueError(f"{path}: {image.mode} images are not supported; use 8-bit")
+            rgb = np.asarray(image.convert("RGB"), dtype=float)
+    except (UnidentifiedImageError, OSError, SyntaxError) as error:
+        raise ValueError(f"{path}: cannot read image: {error}") from None
+    if rgb.ndim != 3 or rgb.shape[0] == 0 or rgb.shape[1] == 0:
+        raise ValueError(f"{path}: image has no pixels")
+    return rgb.mean(axis=2)
+
+
+def _read_npy(path: Path) -> np.ndarray:
+    try:
+        array = np.load(path, allow_pickle=False)
+    except (ValueError, OSError, EOFError) as error:
+        raise ValueError(f"{path}: cannot read .npy: {error}") from None
+    if array.ndim != 2 or array.size == 0:
+        raise ValueError(f"{path}: expected a non-empty 2-D array, got shape {array.shape}")
+    if array.dtype.kind not in "biu":
+        raise ValueError(f"{path}: expected a bool or integer array, got dtype {array.dtype}")
+    return array != 0
+
+
+def _load_ros(path: Path, unknown: str) -> hapf_cpp.GridMap:
+    import yaml
+
+    if unknown not in UNKNOWN_CHOICES:
+        raise ValueError(f"unknown must be one of {UNKNOWN_CHOICES}, got {unknown!r}")
+    try:
+        meta = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as error:
+        raise ValueError(f"{path}: invalid YAML: {error}") from None
+    if not isinstance(meta, dict):
+        raise ValueError(f"{path}: expected a YAML mapping of map_server keys")
+    missing = [key for key in _ROS_REQUIRED if key not in meta]
+    if missing:
+        raise ValueError(f"{path}: missing key(s) {', '.join(missing)}")
+    mode = meta.get("mode", "trinary")
+    if mode not in _ROS_MODES:
+        raise ValueError(f"{path}: mode must be one of {_ROS_MODES}, got {mode!r}")
+    try:
+        resolution = float(meta["resolution"])
+        occupied_thresh = float(meta["occupied_thresh"])
+        free_thresh = float(meta["free_thresh"])
+        negate = int(meta.get("negate", 0))
+        origin = [float(v) for v in meta["origin"]]
+    except (TypeError, ValueError):
+        raise ValueError(
+            f"{path}: resolution, thresholds, negate and origin must be numbers"
+        ) from None
+    if len(origin) != 3:
+        raise ValueError(f"{path}: origin must be [x, y, yaw], got {meta['origin']!r}")
+    if not 0.0 <= free_thresh <= occupied_thresh <= 1.0:
+        raise ValueError(
+            f"{path}: need 0 <= free_thresh <= occupied_thresh <= 1, "
+            f"got {free_thresh} and {occupied_thresh}"
+        )
+    image = Path(str(meta["image"]))
+    if not image.is_absolute():
+        image = path.parent / image
+    if not image.is_file():
+        raise ValueError(f"{path}: image file {image} does not exist")
+    gray = _read_gray(image)
+    if mode == "raw":
+        # Raw pixels are the occupancy in percent (255 unknown); thresholds apply to them / 100.
+        value = np.where(gray >= 255.0, np.nan, gray / 100.0)
+    else:
+        value = gray / 255.0 if negate else (255.0 - gray) / 255.0
+    occupied = value > occupied_thresh
+    free = value < free_thresh
+    obstacle = occupied | (~free & (unknown == "occupied"))
+    try:
+        return hapf_cpp.GridMap(obstacle, resolution=resolution, origin=(origin[0], origin[1]))
+    except ValueError as error:
+        raise ValueError(f"{path}: {error}") from None
+
+
+# Built-in maps: the paper's two (built in C++) and four small teaching maps.
+
+#: Names that ``builtin_map`` and the command line accept.
+BUILTIN_NAMES = ("map1", "map2", "open", "u_trap", "narrow", "maze")
+
+
+def builtin_map(name: str) -> tuple[hapf_cpp.GridMap, tuple[int, int], tuple[int, int]]:
+    """(grid, start, goal) of a built-in map: ``map1``, ``map2`` (the paper's) or a teaching map."""
+    if name in ("map1", "map2"):
+        paper = hapf_cpp.paper_map(int(name[-1]))
+        return paper.grid, paper.start, paper.goal
+    makers = {"open": _open, "u_trap": _u_trap, "narrow": _narrow, "maze": _maze}
+    if name not in makers:
+        raise ValueError(f"unknown built-in map {name!r}; choose one of {', '.join(BUILTIN_NAMES)}")
+    occupancy, start, goal = makers[name]()
+    return hapf_cpp.GridMap(occupancy), start, goal
+
+
+def _open() -> tuple[np.ndarray, tuple[int, int], tuple[int, int]]:
+    """100 x 150 with no obstacle: the attractive bowl alone."""
+    return np.zeros((100, 150), bool), (90, 10), (10, 140)
+
+
+def _u_trap() -> tuple[np.ndarray, tuple[int, int], tuple[int, int]]:
+    """100 x 150, a U open toward the start on the straight line to the goal: APF's classic trap."""
+    occ = np.zeros((100, 150), bool)
+    occ[25:76, 90:95] = True  # the bottom of the U, across the line
+    occ[25:30, 60:95] = True  # upper arm
+    occ[71:76, 60:95] = True  # lower arm
+    return occ, (50, 10), (50, 140)
+
+
+def _narrow() -> tuple[np.ndarray, tuple[int, int], tuple[int, int]]:
+    """100 x 150, a wall across the map with a 3-cell gap: clearance against length."""
+    occ = np.zeros((100, 150), bool)
+    occ[:, 74:77] = True
+    occ[48:51, 74:77] = False
+    return occ, (20, 10), (80, 140)
+
+
+def _maze() -> tuple[np.ndarray, tuple[int, int], tuple[int, int]]:
+    """65 x 97, a perfect maze of 3-cell corridors (seeded depth-first carving)."""
+    cells_r, cells_c, pitch = 16, 24, 4
+    occ = np.ones((cells_r * pitch + 1, cells_c * pitch + 1), bool)
+    rng = np.random.default_rng(2026)
+    seen = np.zeros((cells_r, cells_c), bool)
+    stack = [(0, 0)]
+    seen[0, 0] = True
+
+    def carve(r: int, c: int) -> None:
+        occ[r * pitch + 1 : r * pitch + pitch, c * pitch + 1 : c * pitch + pitch] = False
+
+    carve(0, 0)
+    while stack:
+        r, c = stack[-1]
+        options = [
+            (r + dr, c + dc)
+            for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1))
+            if 0 <= r + dr < cells_r and 0 <= c + dc < cells_c and not seen[r + dr, c + dc]
+        ]
+        if not options:
+            stack.pop()
+            continue
+        nr, nc = options[int(rng.integers(len(options)))]
+        seen[nr, nc] = True
+        carve(nr, nc)
+        # Open the wall between the two cells.
+        top, left = min(r, nr) * pitch + 1, min(c, nc) * pitch + 1
+        if nr != r:
+            occ[top + pitch - 1, left : left + pitch - 1] = False
+        else:
+            occ[top : top + pitch - 1, left + pitch - 1] = False
+        stack.append((nr, nc))
+    return occ, (2, 2), (occ.shape[0] - 3, occ.shape[1] - 3)

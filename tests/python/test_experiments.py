@@ -1,0 +1,92 @@
+from __future__ import annotations
+
+import csv
+import json
+
+import pytest
+
+import hapf
+from hapf import experiments
+
+FIGURES = [
+    "fig1_repulsive_map1.png", "fig2_attractive_map1.png", "fig3_total_map1.png",
+    "fig4_map1_apf.png", "fig5_map2_apf.png", "fig6_map1_hybrid.png", "fig7_map2_hybrid.png",
+    "fig8_map2_hybrid.png",
+]
+
+
+@pytest.fixture(scope="module")
+def reproduced(tmp_path_factory):
+    out = tmp_path_factory.mktemp("repro")
+    experiments.reproduce(out)
+    return out
+
+
+def test_reproduce_writes_figures_and_tables(reproduced):
+    names = {p.name for p in reproduced.iterdir()}
+    assert set(FIGURES) <= names
+    assert {"results.md", "results.csv", "results.json"} <= names
+    rows = json.loads((reproduced / "results.json").read_text())
+    by = {(r["map"], r["variant"]): r for r in rows}
+    assert by[("map1", "apf")]["status"] == "REACHED"
+    assert by[("map2", "apf")]["status"] in ("LOCAL_MINIMUM", "OSCILLATION")
+    hybrids = [r for r in rows if r["method"] == "hybrid"]
+    assert {r["variant"].split()[1].split("/")[0] for r in hybrids} == {
+        "additive", "length_weighted", "trapezoid"}
+    assert all(r["status"] == "REACHED" for r in hybrids)
+    assert {r["map"] for r in rows} == {"map1", "map2"} and len(rows) == 12
+    with open(reproduced / "results.csv") as f:
+        csv_rows = list(csv.DictReader(f))
+    assert [r["status"] for r in csv_rows] == [r["status"] for r in rows]
+    text = (reproduced / "results.md").read_text()
+    claim = "APF succeeds on map 1 and is trapped in a local minimum on map 2 holds"
+    assert claim in text
+    assert "reaches the goal on both maps under every cost model" in text
+
+
+def test_reproduce_is_deterministic(reproduced, tmp_path):
+    experiments.reproduce(tmp_path)
+    for name in FIGURES:
+        assert (tmp_path / name).read_bytes() == (reproduced / name).read_bytes(), name
+    first = json.loads((reproduced / "results.json").read_text())
+    second = json.loads((tmp_path / "results.json").read_text())
+    for a, b in zip(first, second):
+        a.pop("time_ms"), b.pop("time_ms")
+        assert a == b
+
+
+def test_run_rows_compare_on_one_yardstick():
+    m = hapf.paper_map(1)
+    base = experiments.run(m.grid, m.start, m.goal, "astar", map_name="map1").row
+    hybrid = experiments.run(m.grid, m.start, m.goal, "hybrid",
+                             {"potential": "repulsive"}, map_name="map1").row
+    assert base["variant"] == "astar (lambda 0)" and base["min_clearance"] == 1.0
+    assert hybrid["min_clearance"] > base["min_clearance"]
+    assert hybrid["path_length"] > base["path_length"]
+    apf = experiments.run(m.grid, m.start, m.goal, "apf", {"max_iterations": 10}).row
+    assert apf["status"] == "MAX_ITERATIONS" and apf["path_length"] is None
+    with pytest.raises(ValueError, match="unknown parameter"):
+        experiments.run(m.grid, m.start, m.goal, "hybrid", {"speed": 3})
+    with pytest.raises(ValueError, match="method"):
+        experiments.run(m.grid, m.start, m.goal, "rrt")
+
+
+def test_sweep_rows_are_the_same_for_one_and_many_workers():
+    tasks = experiments.sweep_tasks(["map1", "u_trap"], ["apf", "hybrid"],
+                                    {"potential_weight": [0.0, 1.0]})
+    assert len(tasks) == 8
+    serial = list(experiments.sweep(tasks, workers=1))
+    parallel = list(experiments.sweep(tasks, workers=2))
+    for a, b in zip(serial, parallel):
+        a.pop("time_ms"), b.pop("time_ms")
+        assert a == b
+    assert [r["map"] for r in serial] == ["map1"] * 4 + ["u_trap"] * 4
+
+
+def test_sweep_task_errors():
+    with pytest.raises(IndexError, match="off the"):
+        experiments.sweep_tasks(["map1"], ["hybrid"], pairs=[((0, 0), (999, 0))])
+    with pytest.raises(ValueError, match="unknown parameter"):
+        experiments.sweep_tasks(["map1"], ["hybrid"], {"colour": ["red"]})
+    with pytest.raises(ValueError, match="neither a built-in"):
+        experiments.sweep_tasks(["no_such_map"], ["hybrid"])
