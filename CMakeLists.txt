@@ -16,6 +16,7 @@ else()
 endif()
 option(HAPF_BUILD_PYTHON "Build the hapf_cpp Python module" ${_hapf_default_python})
 option(HAPF_BUILD_TESTS "Build the GoogleTest suite" ${_hapf_default_tests})
+option(HAPF_BUILD_BENCH "Build hapf_bench (Google Benchmark)" ${_hapf_default_tests})
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -28,4 +29,8 @@ endif()
 if(HAPF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+endif()
+
+if(HAPF_BUILD_BENCH)
+  add_subdirectory(benchmarks/cpp)
 endif()

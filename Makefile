@@ -9,7 +9,7 @@ SOURCES := $(shell find cpp bindings python -type f -not -path '*/__pycache__/*'
 export MPLBACKEND := Agg
 export CMAKE_BUILD_PARALLEL_LEVEL ?= 2
 
-.PHONY: demo test test-cpp test-python lint setup clean
+.PHONY: demo test test-cpp test-python lint setup bench bench-cpp clean
 
 demo: $(STAMP)
 	$(BIN)/hapf reproduce --out results
@@ -30,6 +30,16 @@ lint: $(STAMP)
 
 test-python: $(STAMP)
 	$(BIN)/python -m pytest
+
+# Side by side with the peers (installed for the benchmark only, from the bench extra).
+bench: $(STAMP)
+	$(BIN)/python -m pip install -q --no-build-isolation '.[bench]'
+	$(BIN)/python benchmarks/bench_peers.py
+
+# The C++ core alone on Google Benchmark.
+bench-cpp: $(STAMP)
+	PATH="$(BIN):$$PATH" cmake --workflow --preset dev
+	build/dev/benchmarks/cpp/hapf_bench
 
 clean:
 	rm -rf build results $(VENV)

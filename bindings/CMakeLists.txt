@@ -11,6 +11,7 @@ pybind11_add_module(hapf_cpp
   src/bind_apf_planner.cpp
   src/bind_astar.cpp
   src/bind_hybrid.cpp
+  src/bind_parallel.cpp
 )
 target_include_directories(hapf_cpp PRIVATE src)
 target_link_libraries(hapf_cpp PRIVATE hapf::core)

@@ -8,7 +8,10 @@
 #include <pybind11/pybind11.h>
 
 #include <algorithm>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 #include <utility>
 
 namespace hapf::py_bind {
@@ -149,11 +152,60 @@ inline py::array occupancy_view(const OccupancyArray& occupancy, py::handle owne
   return a;
 }
 
-/// Hands a field to numpy without a copy: the array owns the moved-in Eigen storage.
+/// Output buffers that numpy has released, kept for reuse (at most 4, 256 MiB in all).
+/// Why: a fresh multi-MB buffer costs a page fault per 4 KiB on every call (glibc maps
+/// large blocks anew each time), as much as a whole distance transform of a small map.
+class FieldRecycler {
+ public:
+  static FieldRecycler& instance() {
+    static FieldRecycler* recycler = new FieldRecycler();  // never destroyed: capsules may outlive statics
+    return *recycler;
+  }
+  /// A rows x cols buffer (contents undefined), reused when one of that size is kept.
+  std::unique_ptr<FieldArray> take(Index rows, Index cols) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (auto it = kept_.begin(); it != kept_.end(); ++it) {
+        if ((*it)->size() == rows * cols) {
+          std::unique_ptr<FieldArray> buffer = std::move(*it);
+          kept_.erase(it);
+          bytes_ -= static_cast<size_t>(buffer->size()) * sizeof(double);
+          buffer->resize(rows, cols);  // same size: no reallocation
+          return buffer;
+        }
+      }
+    }
+    return std::make_unique<FieldArray>(rows, cols);
+  }
+  /// Keeps `buffer` for reuse if there is room, else frees it.
+  void give(FieldArray* buffer) {
+    const size_t bytes = static_cast<size_t>(buffer->size()) * sizeof(double);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (kept_.size() < 4 && bytes_ + bytes <= (size_t{256} << 20)) {
+      kept_.emplace_back(buffer);
+      bytes_ += bytes;
+    } else {
+      delete buffer;
+    }
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<FieldArray>> kept_;
+  size_t bytes_ = 0;
+};
+
+/// Hands a field to numpy without a copy: the array owns the Eigen storage, which goes
+/// back to the FieldRecycler when numpy releases it.
+inline py::array to_numpy(std::unique_ptr<FieldArray> field) {
+  FieldArray* owned = field.release();
+  py::capsule release(owned, [](void* p) { FieldRecycler::instance().give(static_cast<FieldArray*>(p)); });
+  return py::array_t<double>({owned->rows(), owned->cols()}, owned->data(), release);
+}
+
+/// Hands a field to numpy without a copy (moving it into a new buffer object).
 inline py::array to_numpy(FieldArray&& field) {
-  auto* owned = new FieldArray(std::move(field));
-  py::capsule free_when_done(owned, [](void* p) { delete static_cast<FieldArray*>(p); });
-  return py::array_t<double>({owned->rows(), owned->cols()}, owned->data(), free_when_done);
+  return to_numpy(std::make_unique<FieldArray>(std::move(field)));
 }
 
 /// Reads a (row, col) pair of integers, raising TypeError naming `name` otherwise.

@@ -109,15 +109,19 @@ void bind_astar(py::module_& m) {
            "C-contiguous (float64 for the potential) and kept alive by the planner.")
       .def(
           "plan",
-          [](PyAStarPlanner& self, const py::handle& start, const py::handle& goal) {
+          [](PyAStarPlanner& self, const py::handle& start, const py::handle& goal,
+             double attractive_gain) {
             const Cell s = to_cell(start, "start");
             const Cell g = to_cell(goal, "goal");
             py::gil_scoped_release release;
             std::lock_guard<std::mutex> guard(self.lock);
-            return self.planner->plan(s, g);
+            return self.planner->plan(s, g, attractive_gain);
           },
-          py::arg("start"), py::arg("goal"),
-          "The optimal path between two (row, col) cells; IndexError when one is off the grid.")
+          py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("attractive_gain") = 0.0,
+          "The optimal path between two (row, col) cells; IndexError when one is off the grid. "
+          "attractive_gain > 0 promises potential >= 1/2 attractive_gain |x - goal|^2 on free "
+          "cells (a total field built for this goal) and tightens the heuristic; the path stays "
+          "optimal when the promise holds.")
       .def_property(
           "params", [](const PyAStarPlanner& self) { return self.planner->params(); },
           [](PyAStarPlanner& self, const AStarParams& p) {
@@ -136,7 +140,7 @@ void bind_astar(py::module_& m) {
   m.def(
       "plan_astar",
       [](const py::handle& occupancy, const py::handle& potential, const py::handle& start,
-         const py::handle& goal, const AStarParams* params) {
+         const py::handle& goal, const AStarParams* params, double attractive_gain) {
         const BorrowedOccupancy occ = borrow_occupancy(occupancy);
         const BorrowedField pot = borrow_field(potential, "potential");
         require_same_shape(occ.array, "occupancy", pot.array, "potential");
@@ -144,14 +148,14 @@ void bind_astar(py::module_& m) {
         const Cell g = to_cell(goal, "goal");
         const AStarParams p = params ? *params : AStarParams{};
         py::gil_scoped_release release;
-        return plan_astar(occ.view(), pot.view(), s, g, p);
+        return plan_astar(occ.view(), pot.view(), s, g, p, attractive_gain);
       },
       py::arg("occupancy"), py::arg("potential"), py::arg("start"), py::arg("goal"),
-      py::arg("params") = py::none(),
+      py::arg("params") = py::none(), py::kw_only(), py::arg("attractive_gain") = 0.0,
       "A* from start to goal, (row, col) cells, on a 2-D bool/uint8 occupancy and a potential of "
       "the same shape (finite and >= 0 on free cells). The path is optimal for the cost model "
-      "(heuristic_weight 1). IndexError for a start or goal off the grid; ValueError for bad "
-      "shapes, potentials or parameters.");
+      "(heuristic_weight 1). attractive_gain as in AStarPlanner.plan. IndexError for a start or "
+      "goal off the grid; ValueError for bad shapes, potentials or parameters.");
 }
 
 }  // namespace hapf::py_bind

@@ -8,10 +8,11 @@ void bind_distance_transform(py::module_& m) {
       "distance_transform",
       [](const py::handle& occupancy) {
         const BorrowedOccupancy occ = borrow_occupancy(occupancy);
-        FieldArray out;
+        std::unique_ptr<FieldArray> out =
+            FieldRecycler::instance().take(occ.array.shape(0), occ.array.shape(1));
         {
           py::gil_scoped_release release;
-          out = distance_transform(occ.view());
+          distance_transform_into(occ.view(), *out);
         }
         return to_numpy(std::move(out));
       },

@@ -109,6 +109,26 @@ void bind_fields(py::module_& m) {
       });
 
   m.def(
+      "potential_field",
+      [](const py::handle& distance, const py::handle& goal, const FieldParams* params,
+         bool attractive) {
+        const BorrowedField d = borrow_field(distance, "distance");
+        const Cell g = to_cell(goal, "goal");
+        const FieldParams p = params ? *params : FieldParams{};
+        FieldArray out;
+        {
+          py::gil_scoped_release release;
+          out = potential_field(d.view(), g, p, attractive);
+        }
+        return to_numpy(std::move(out));
+      },
+      py::arg("distance"), py::arg("goal"), py::arg("params") = py::none(), py::kw_only(),
+      py::arg("attractive") = true,
+      "One potential from a known distance transform, in a single pass: the total U_att + U_rep, "
+      "or U_rep alone with attractive=False. The field assembly of compute_fields without the "
+      "other arrays.");
+
+  m.def(
       "compute_fields",
       [](const py::handle& occupancy, const py::handle& goal, const FieldParams* params) {
         const BorrowedOccupancy occ = borrow_occupancy(occupancy);

@@ -10,8 +10,15 @@ void bind_hybrid(py::module_& m) {
   bind_search_properties<HybridResult>(result, [](const HybridResult& r) -> const AStarResult& { return r.search; });
   result
       .def_property_readonly(
-          "fields", [](py::object self) { return py::cast(self.cast<HybridResult&>().fields, py::return_value_policy::reference_internal, self); },
-          "The Fields the search ran on.")
+          "distance", [](py::object self) { return field_view(self.cast<const HybridResult&>().distance, self); },
+          "The distance transform (read-only float64 view), in cells.")
+      .def_property_readonly(
+          "potential_field", [](py::object self) { return field_view(self.cast<const HybridResult&>().potential_field, self); },
+          "The field that entered the cost (read-only float64 view).")
+      .def_property_readonly("field_params", [](const HybridResult& r) { return r.field_params; },
+                             "The FieldParams of the field (a copy).")
+      .def_property_readonly("goal", [](const HybridResult& r) { return to_tuple(r.goal); },
+                             "The goal (row, col) the field was built for.")
       .def_property_readonly(
           "potential", [](const HybridResult& r) { return std::string(to_string(r.potential)); },
           "Which field entered the cost: 'total' or 'repulsive'.")
@@ -35,9 +42,10 @@ void bind_hybrid(py::module_& m) {
       },
       py::arg("occupancy"), py::arg("start"), py::arg("goal"), py::arg("field_params") = py::none(),
       py::arg("astar_params") = py::none(), py::kw_only(), py::arg("potential") = "total",
-      "The paper's hybrid (Algorithm 2): the fields for `goal` (field_params, default Table 2), then "
-      "A* (astar_params) on the total potential (potential='total', the paper's) or on the "
-      "repulsive part alone ('repulsive').");
+      "The paper's hybrid (Algorithm 2): the distance transform, the field for `goal` "
+      "(field_params, default Table 2), then A* (astar_params) on the total potential "
+      "(potential='total', the paper's) or on the repulsive part alone ('repulsive'). Only the "
+      "distance and that field are built; compute_fields gives all the fields.");
 }
 
 }  // namespace hapf::py_bind

@@ -12,6 +12,7 @@ void bind_path_metrics(py::module_& m);
 void bind_apf_planner(py::module_& m);
 void bind_astar(py::module_& m);
 void bind_hybrid(py::module_& m);
+void bind_parallel(py::module_& m);
 }  // namespace hapf::py_bind
 
 PYBIND11_MODULE(hapf_cpp, m) {
@@ -27,4 +28,5 @@ PYBIND11_MODULE(hapf_cpp, m) {
   hapf::py_bind::bind_apf_planner(m);
   hapf::py_bind::bind_astar(m);
   hapf::py_bind::bind_hybrid(m);
+  hapf::py_bind::bind_parallel(m);
 }

@@ -4,7 +4,7 @@
 
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -15,12 +15,15 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSqrt2 = 1.41421356237309504880;
 
-// Open-list entry. Ties on f go to the larger g (closer to the goal, fewer
-// re-orderings), then to the smaller cell index, so that results are deterministic.
+// Open-list entry, 16 bytes. Ties on f go to the larger g (closer to the goal, fewer
+// expansions on open ground), then to the smaller cell index, so that results are
+// deterministic. g is kept in single precision for the tie-break only. An entry that a
+// cheaper one superseded needs no g to be recognised: the cheaper entry of the same
+// cell has the same h, hence a smaller f, pops first and closes the cell.
 struct OpenEntry {
   double f;
-  double g;
-  Index cell;
+  float g;
+  std::uint32_t cell;
 };
 struct OpenOrder {
   bool operator()(const OpenEntry& a, const OpenEntry& b) const {
@@ -29,6 +32,8 @@ struct OpenOrder {
     return a.cell > b.cell;
   }
 };
+
+constexpr int kMoveCount = 8;
 
 }  // namespace
 
@@ -70,7 +75,7 @@ void AStarParams::validate() const {
 }
 
 AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params,
-                           std::optional<FieldMap> distance)
+                           std::optional<FieldMap> distance, bool check_potential)
     : occupancy_(occupancy),
       potential_(potential),
       distance_view_(distance),
@@ -88,8 +93,15 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
     throw std::invalid_argument("distance shape differs from occupancy shape");
   }
   // The heuristic is admissible only if no free cell lowers the cost of a step below
-  // its length, so the potential is checked once here rather than trusted.
-  for (Index r = 0; r < rows_; ++r) {
+  // its length, so the potential is checked once here rather than trusted: a
+  // branch-free pass over the rows, then a search for the culprit only if one failed.
+  const auto bad = [&](Index r) {
+    return ((occupancy_.row(r) == 0) &&
+            !((potential_.row(r) >= 0.0) && (potential_.row(r) < kInf)))
+        .any();
+  };
+  for (Index r = 0; check_potential && r < rows_; ++r) {
+    if (!bad(r)) continue;
     for (Index c = 0; c < cols_; ++c) {
       const double u = potential_(r, c);
       if (occupancy_(r, c) == 0 && !(std::isfinite(u) && u >= 0.0)) {
@@ -100,11 +112,15 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
       }
     }
   }
+  // Open-list entries hold 32-bit cell indices.
+  if (rows_ * cols_ > static_cast<Index>(std::numeric_limits<std::uint32_t>::max())) {
+    throw std::invalid_argument("occupancy has more than 2^32 - 1 cells");
+  }
   const auto n = static_cast<size_t>(rows_ * cols_);
-  g_.assign(n, kInf);
-  parent_.assign(n, -1);
-  seen_.assign(n, 0);
-  closed_.assign(n, 0);
+  g_.reset(new double[n]);
+  from_.reset(new std::uint8_t[n]);
+  stamp_.reset(static_cast<std::uint32_t*>(std::calloc(n, sizeof(std::uint32_t))));
+  if (!stamp_) throw std::bad_alloc();
 }
 
 AStarPlanner::AStarPlanner(const OccupancyArray& occupancy, const FieldArray& potential,
@@ -123,29 +139,109 @@ FieldView AStarPlanner::distance() {
   return distance_owned_;
 }
 
-double AStarPlanner::heuristic(Index cell, const Cell& goal) const {
-  const double dr = std::fabs(static_cast<double>(cell / cols_ - goal.row));
-  const double dc = std::fabs(static_cast<double>(cell % cols_ - goal.col));
-  if (params_.connectivity == 4) return params_.heuristic_weight * (dr + dc);
-  const double lo = std::min(dr, dc);
-  const double hi = std::max(dr, dc);
-  return params_.heuristic_weight * ((hi - lo) + kSqrt2 * lo);
-}
-
-bool AStarPlanner::move_allowed(Index r, Index c, const Move& m) const {
-  const Index nr = r + m.dr;
-  const Index nc = c + m.dc;
-  if (nr < 0 || nr >= rows_ || nc < 0 || nc >= cols_ || occupancy_(nr, nc) != 0) return false;
-  if (m.dr != 0 && m.dc != 0 && !params_.corner_cutting) {
-    // No corner cutting (the MovingAI rule): both cells the diagonal passes must be free.
-    return occupancy_(r + m.dr, c) == 0 && occupancy_(r, c + m.dc) == 0;
+double AStarPlanner::heuristic(const Heuristic& h, Index row, Index col, const Cell& goal) {
+  const double dr = std::fabs(static_cast<double>(row - goal.row));
+  const double dc = std::fabs(static_cast<double>(col - goal.col));
+  double estimate = 0.0;
+  if (h.connectivity == 4) {
+    estimate = dr + dc;
+  } else {
+    const double lo = std::min(dr, dc);
+    estimate = (std::max(dr, dc) - lo) + kSqrt2 * lo;
   }
-  return true;
+  if (h.cubic > 0.0) {
+    const double x = std::max(0.0, std::sqrt(dr * dr + dc * dc) - kSqrt2);
+    estimate += h.cubic * x * x * x;
+  }
+  return h.weight * estimate;
 }
 
-AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal) {
+const AStarPlanner::Move* AStarPlanner::kMoves() {
+  // Straight moves first: a 4-connected search uses the first four.
+  static constexpr Move moves[kMoveCount] = {{-1, 0, 1.0},    {1, 0, 1.0},      {0, -1, 1.0},
+                                             {0, 1, 1.0},     {-1, -1, kSqrt2}, {-1, 1, kSqrt2},
+                                             {1, -1, kSqrt2}, {1, 1, kSqrt2}};
+  return moves;
+}
+
+template <CostModel Model>
+bool AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h,
+                          double lambda, std::uint32_t open_mark, AStarResult& result) {
+  const std::uint32_t closed_mark = open_mark + 1;
+  const Move* moves = kMoves();
+  const int move_count = params_.connectivity;
+  const bool corner_cutting = params_.corner_cutting;
+  const std::uint8_t* occ = occupancy_.data();
+  const double* pot = potential_.data();
+  std::vector<OpenEntry> heap;
+  heap.reserve(1024);
+  const OpenOrder order;
+  const auto push = [&](double f, double g, Index cell) {
+    heap.push_back({f, static_cast<float>(g), static_cast<std::uint32_t>(cell)});
+    std::push_heap(heap.begin(), heap.end(), order);
+  };
+  g_[start_id] = 0.0;
+  stamp_[start_id] = open_mark;
+  push(heuristic(h, start_id / cols_, start_id % cols_, goal), 0.0, start_id);
+
+  // Algorithm 2, lines 6-15.
+  while (!heap.empty()) {
+    // Step 1: pop the open cell with the lowest f.
+    std::pop_heap(heap.begin(), heap.end(), order);
+    const Index cur = heap.back().cell;
+    heap.pop_back();
+    if (stamp_[cur] == closed_mark) continue;  // superseded (see OpenEntry)
+    stamp_[cur] = closed_mark;
+    ++result.expansions;
+    // Step 2: the goal popped is optimal (consistent heuristic).
+    if (cur == goal_id) return true;
+    // Step 3: relax every allowed neighbour with the model's edge cost.
+    const Index r = cur / cols_;
+    const Index c = cur % cols_;
+    // Only border cells need bounds checks on their neighbours.
+    const bool inner = r > 0 && c > 0 && r + 1 < rows_ && c + 1 < cols_;
+    const double u_here = pot[cur];
+    const double g_here = g_[cur];
+    for (int k = 0; k < move_count; ++k) {
+      const Move& m = moves[k];
+      const Index nr = r + m.dr;
+      const Index nc = c + m.dc;
+      if (!inner && (nr < 0 || nr >= rows_ || nc < 0 || nc >= cols_)) continue;
+      const Index next = cur + m.dr * cols_ + m.dc;
+      if (occ[next] != 0) continue;
+      // No corner cutting (the MovingAI rule): both cells the diagonal passes must be free.
+      if (k >= 4 && !corner_cutting && (occ[cur + m.dr * cols_] != 0 || occ[cur + m.dc] != 0)) {
+        continue;
+      }
+      const std::uint32_t mark = stamp_[next];
+      if (mark == closed_mark) continue;
+      const double u_next = pot[next];
+      double step_cost;
+      if constexpr (Model == CostModel::ADDITIVE) {
+        step_cost = m.length + lambda * u_next;
+      } else if constexpr (Model == CostModel::LENGTH_WEIGHTED) {
+        step_cost = m.length * (1.0 + lambda * u_next);
+      } else {
+        step_cost = m.length * (1.0 + lambda * 0.5 * (u_here + u_next));
+      }
+      const double tentative = g_here + step_cost;
+      if (mark != open_mark || tentative < g_[next]) {
+        stamp_[next] = open_mark;
+        g_[next] = tentative;
+        from_[next] = static_cast<std::uint8_t>(k);
+        push(tentative + heuristic(h, nr, nc, goal), tentative, next);
+      }
+    }
+  }
+  return false;
+}
+
+AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attractive_gain) {
   require_in_bounds(rows_, cols_, start, "start");
   require_in_bounds(rows_, cols_, goal, "goal");
+  if (!(std::isfinite(attractive_gain) && attractive_gain >= 0.0)) {
+    throw_invalid("attractive_gain", "finite and >= 0", attractive_gain);
+  }
   AStarResult result;
   result.cost = kInf;
   result.length = kInf;
@@ -159,74 +255,38 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal) {
   }
 
   // A new generation invalidates every entry of the previous query at once.
-  if (++generation_ == 0) {
-    std::fill(seen_.begin(), seen_.end(), 0);
-    std::fill(closed_.begin(), closed_.end(), 0);
+  if (++generation_ >= (1u << 31)) {
+    std::fill(stamp_.get(), stamp_.get() + rows_ * cols_, 0u);
     generation_ = 1;
   }
-  static constexpr Move kMoves[8] = {{-1, 0, 1.0},    {1, 0, 1.0},     {0, -1, 1.0},
-                                     {0, 1, 1.0},     {-1, -1, kSqrt2}, {-1, 1, kSqrt2},
-                                     {1, -1, kSqrt2}, {1, 1, kSqrt2}};
-  const int move_count = params_.connectivity;
+  const std::uint32_t open_mark = 2 * generation_;
+  const std::uint32_t closed_mark = open_mark + 1;
   const double lambda = params_.potential_weight;
   const CostModel model = params_.cost_model;
+  const double cubic_divisor = model == CostModel::ADDITIVE ? 6.0 * kSqrt2 : 6.0;
+  const Heuristic h{params_.heuristic_weight, lambda * attractive_gain / cubic_divisor,
+                    params_.connectivity};
   const Index start_id = start.row * cols_ + start.col;
   const Index goal_id = goal.row * cols_ + goal.col;
 
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, OpenOrder> open;
-  g_[start_id] = 0.0;
-  parent_[start_id] = -1;
-  seen_[start_id] = generation_;
-  open.push({heuristic(start_id, goal), 0.0, start_id});
-
-  // Algorithm 2, lines 6-15.
   bool reached = false;
-  while (!open.empty()) {
-    // Step 1: pop the open cell with the lowest f.
-    const OpenEntry top = open.top();
-    open.pop();
-    const Index cur = top.cell;
-    // Lazy deletion: an entry superseded by a cheaper push is skipped.
-    if (closed_[cur] == generation_ || top.g > g_[cur]) continue;
-    closed_[cur] = generation_;
-    ++result.expansions;
-    // Step 2: the goal popped is optimal (consistent heuristic).
-    if (cur == goal_id) {
-      reached = true;
+  switch (model) {
+    case CostModel::ADDITIVE:
+      reached = search<CostModel::ADDITIVE>(start_id, goal_id, goal, h, lambda, open_mark, result);
       break;
-    }
-    // Step 3: relax every allowed neighbour with the model's edge cost.
-    const Index r = cur / cols_;
-    const Index c = cur % cols_;
-    const double u_here = potential_(r, c);
-    for (int k = 0; k < move_count; ++k) {
-      const Move& m = kMoves[k];
-      if (!move_allowed(r, c, m)) continue;
-      const Index next = cur + m.dr * cols_ + m.dc;
-      if (closed_[next] == generation_) continue;
-      const double u_next = potential_(r + m.dr, c + m.dc);
-      double step_cost = 0.0;
-      switch (model) {
-        case CostModel::ADDITIVE: step_cost = m.length + lambda * u_next; break;
-        case CostModel::LENGTH_WEIGHTED: step_cost = m.length * (1.0 + lambda * u_next); break;
-        case CostModel::TRAPEZOID:
-          step_cost = m.length * (1.0 + lambda * 0.5 * (u_here + u_next));
-          break;
-      }
-      const double tentative = g_[cur] + step_cost;
-      if (seen_[next] != generation_ || tentative < g_[next]) {
-        seen_[next] = generation_;
-        g_[next] = tentative;
-        parent_[next] = cur;
-        open.push({tentative + heuristic(next, goal), tentative, next});
-      }
-    }
+    case CostModel::LENGTH_WEIGHTED:
+      reached =
+          search<CostModel::LENGTH_WEIGHTED>(start_id, goal_id, goal, h, lambda, open_mark, result);
+      break;
+    case CostModel::TRAPEZOID:
+      reached = search<CostModel::TRAPEZOID>(start_id, goal_id, goal, h, lambda, open_mark, result);
+      break;
   }
 
   if (params_.record_expanded) {
     result.expanded.resize(rows_, cols_);
     for (Index i = 0; i < rows_ * cols_; ++i) {
-      result.expanded.data()[i] = closed_[i] == generation_ ? 1 : 0;
+      result.expanded.data()[i] = stamp_[i] == closed_mark ? 1 : 0;
     }
   }
   if (!reached) {
@@ -234,21 +294,24 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal) {
     return result;
   }
 
-  // Step 4: walk the parents back from the goal.
+  // Step 4: walk the recorded moves back from the goal.
   result.status = AStarStatus::REACHED;
   result.cost = g_[goal_id];
+  const auto previous = [&](Index v) {
+    const Move& m = kMoves()[from_[v]];
+    return v - m.dr * cols_ - m.dc;
+  };
   Index count = 1;
-  for (Index v = goal_id; v != start_id; v = parent_[v]) ++count;
+  for (Index v = goal_id; v != start_id; v = previous(v)) ++count;
   result.path.resize(count, 2);
   Index straight = 0;
   Index diagonal = 0;
   Index i = count - 1;
-  for (Index v = goal_id;; v = parent_[v], --i) {
+  for (Index v = goal_id;; v = previous(v), --i) {
     result.path(i, 0) = v / cols_;
     result.path(i, 1) = v % cols_;
     if (v == start_id) break;
-    const Index p = parent_[v];
-    ((p / cols_ != v / cols_) && (p % cols_ != v % cols_)) ? ++diagonal : ++straight;
+    (from_[v] >= 4) ? ++diagonal : ++straight;
   }
   // Counted, not summed, so the length is exactly a + b sqrt 2.
   result.length = static_cast<double>(straight) + kSqrt2 * static_cast<double>(diagonal);
@@ -259,12 +322,12 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal) {
 }
 
 AStarResult plan_astar(OccupancyView occupancy, FieldView potential, const Cell& start,
-                       const Cell& goal, const AStarParams& params) {
+                       const Cell& goal, const AStarParams& params, double attractive_gain) {
   OccupancyArray occ_storage;
   FieldArray pot_storage;
   AStarPlanner planner(packed_view(occupancy, occ_storage), packed_view(potential, pot_storage),
                        params);
-  return planner.plan(start, goal);
+  return planner.plan(start, goal, attractive_gain);
 }
 
 }  // namespace hapf

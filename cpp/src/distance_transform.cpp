@@ -1,6 +1,11 @@
 #include "hapf/distance_transform.hpp"
 
+#include "hapf/parallel.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -10,75 +15,106 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Step 1: squared distance to the nearest obstacle in the same column, for every cell.
-// Scanned row by row (down, then up) rather than column by column so that every
-// inner loop runs over contiguous memory and vectorises.
-void column_pass(OccupancyView occupancy, Eigen::Ref<FieldArray> out) {
+// "No obstacle in this column": larger than any distance, and +1 cannot overflow.
+constexpr std::int32_t kNone = std::int32_t{1} << 30;
+
+// Step 1: distance in cells to the nearest obstacle in the same column, for the
+// columns [c0, c1), as int32. Scanned row by row (down, then up) rather than column by
+// column so that every inner loop runs over contiguous memory and vectorises; int32
+// halves the memory traffic of doubles.
+void column_pass(OccupancyView occupancy, std::int32_t* g, Index c0, Index c1) {
   const Index rows = occupancy.rows();
-  out.row(0) = (occupancy.row(0) != 0).select(0.0, FieldArray::Constant(1, occupancy.cols(), kInf));
+  const Index cols = occupancy.cols();
+  const std::uint8_t* occ = occupancy.data();
+  const Index stride = occupancy.outerStride();
+  for (Index c = c0; c < c1; ++c) g[c] = occ[c] ? 0 : kNone;
   for (Index r = 1; r < rows; ++r) {
-    out.row(r) = (occupancy.row(r) != 0).select(0.0, out.row(r - 1) + 1.0);
+    const std::uint8_t* o = occ + r * stride;
+    const std::int32_t* above = g + (r - 1) * cols;
+    std::int32_t* here = g + r * cols;
+    for (Index c = c0; c < c1; ++c) here[c] = o[c] ? 0 : std::min(above[c] + 1, kNone);
   }
   for (Index r = rows - 2; r >= 0; --r) {
-    out.row(r) = out.row(r).min(out.row(r + 1) + 1.0);
+    const std::int32_t* below = g + (r + 1) * cols;
+    std::int32_t* here = g + r * cols;
+    for (Index c = c0; c < c1; ++c) here[c] = std::min(here[c], below[c] + 1);
   }
-  out = out.square();
 }
 
 // Step 2: along one row, d(q) = min_v (q - v)^2 + f(v), the lower envelope of the
 // parabolas rooted at the finite samples of f (Felzenszwalb & Huttenlocher, Algorithm 1).
 class RowEnvelope {
  public:
-  explicit RowEnvelope(Index n) : f_(n), v_(n), z_(n + 1) {}
+  explicit RowEnvelope(Index n) : v_(n), f_(n), a_(n), z_(n + 1) {}
 
-  // `row` holds n squared column distances on entry and the distances on exit.
-  void transform(double* row, Index n) {
-    for (Index q = 0; q < n; ++q) f_[q] = row[q];
-    // Step 2a: build the envelope. z_[k] is where parabola v_[k] starts to be lowest.
+  // `g` holds n column distances (kNone: none); `row` receives the distances. The
+  // envelope stores, per parabola k, its root v_[k], its f_[k] = g^2 and its offset
+  // a_[k] = f + v^2: nothing is written per column before the read-out.
+  void transform(const std::int32_t* g, double* row, Index n) {
+    // Step 2a: build the envelope. z_[k] is where parabola k starts to be lowest.
     Index k = -1;
     for (Index q = 0; q < n; ++q) {
-      if (f_[q] == kInf) continue;  // A column without obstacles roots no parabola.
+      if (g[q] == kNone) continue;  // A column without obstacles roots no parabola.
+      const double qd = static_cast<double>(q);
+      const double fq = static_cast<double>(g[q]) * static_cast<double>(g[q]);
+      const double aq = fq + qd * qd;
       if (k < 0) {
         k = 0;
-        v_[0] = q;
-        z_[0] = -kInf;
-        z_[1] = kInf;
+        push(0, q, fq, aq, -kInf);
         continue;
       }
-      double s = intersection(q, v_[k]);
-      // z_[0] = -inf stops this loop before k goes negative.
-      while (s <= z_[k]) {
+      // Parabola k is hidden when the intersection s = num / den lies at or left of
+      // z_[k]. den > 0, so the test needs no division; z_[0] = -inf stops the loop
+      // before k goes negative.
+      double num = aq - a_[k];
+      double den = 2.0 * (qd - static_cast<double>(v_[k]));
+      while (num <= z_[k] * den) {
         --k;
-        s = intersection(q, v_[k]);
+        num = aq - a_[k];
+        den = 2.0 * (qd - static_cast<double>(v_[k]));
       }
       ++k;
-      v_[k] = q;
-      z_[k] = s;
-      z_[k + 1] = kInf;
+      push(k, q, fq, aq, num / den);
     }
-    if (k < 0) return;  // No parabola at all: the row stays +inf.
+    if (k < 0) {  // No parabola at all: the row is +inf.
+      for (Index q = 0; q < n; ++q) row[q] = kInf;
+      return;
+    }
     // Step 2b: read the envelope off at every sample.
     Index j = 0;
     for (Index q = 0; q < n; ++q) {
       while (z_[j + 1] < static_cast<double>(q)) ++j;
       const double dq = static_cast<double>(q - v_[j]);
-      row[q] = std::sqrt(dq * dq + f_[v_[j]]);
+      row[q] = std::sqrt(dq * dq + f_[j]);
     }
   }
 
  private:
-  // Abscissa where the parabolas rooted at q and p (p < q) meet. All terms are
-  // integers below 2^53, so the numerator and denominator are exact.
-  double intersection(Index q, Index p) const {
-    const double qd = static_cast<double>(q);
-    const double pd = static_cast<double>(p);
-    return ((f_[q] + qd * qd) - (f_[p] + pd * pd)) / (2.0 * (qd - pd));
+  void push(Index k, Index q, double f, double a, double z) {
+    v_[k] = static_cast<std::int32_t>(q);
+    f_[k] = f;
+    a_[k] = a;
+    z_[k] = z;
+    z_[k + 1] = kInf;
   }
 
+  std::vector<std::int32_t> v_;
   std::vector<double> f_;
-  std::vector<Index> v_;
+  std::vector<double> a_;
   std::vector<double> z_;
 };
+
+// The column distances of step 1, kept per calling thread and reused: a fresh buffer of
+// a few MB costs a page fault per 4 KiB, as much as the pass itself on a small map. It
+// holds 4 bytes per cell of the largest map this thread transformed.
+std::int32_t* scratch(size_t cells) {
+  thread_local std::vector<std::int32_t> buffer;
+  if (buffer.size() < cells) {
+    buffer = std::vector<std::int32_t>();  // release first: never hold two
+    buffer.resize(cells);
+  }
+  return buffer.data();
+}
 
 }  // namespace
 
@@ -87,10 +123,18 @@ void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out
   if (out.rows() != occupancy.rows() || out.cols() != occupancy.cols()) {
     throw std::invalid_argument("distance_transform: output shape differs from occupancy shape");
   }
-  column_pass(occupancy, out);
-  RowEnvelope envelope(occupancy.cols());
-  // A row of a row-major array is contiguous, whatever the outer stride.
-  for (Index r = 0; r < occupancy.rows(); ++r) envelope.transform(&out(r, 0), occupancy.cols());
+  const Index rows = occupancy.rows();
+  const Index cols = occupancy.cols();
+  // Columns are independent in step 1 and rows in step 2: each splits across threads.
+  // The grain keeps a thread's share at 64k cells or more.
+  std::int32_t* g = scratch(static_cast<size_t>(rows * cols));
+  parallel_for(cols, std::max<Index>(1, (1 << 15) / rows),
+               [&](Index c0, Index c1) { column_pass(occupancy, g, c0, c1); });
+  parallel_for(rows, std::max<Index>(1, (1 << 15) / cols), [&](Index r0, Index r1) {
+    RowEnvelope envelope(cols);
+    // A row of a row-major array is contiguous, whatever the outer stride.
+    for (Index r = r0; r < r1; ++r) envelope.transform(g + r * cols, &out(r, 0), cols);
+  });
 }
 
 FieldArray distance_transform(OccupancyView occupancy) {

@@ -1,6 +1,7 @@
 #include "hapf/fields.hpp"
 
 #include "hapf/distance_transform.hpp"
+#include "hapf/parallel.hpp"
 
 #include <cmath>
 #include <limits>
@@ -64,6 +65,64 @@ double repulsive_potential(double distance, const FieldParams& params) {
   return 0.5 * params.repulsive_gain * excess * excess;
 }
 
+namespace {
+
+// Rows [r0, r1) of U_att and U_rep (either may be null) and of their sum, from the
+// distance, fused in one pass so that each cell is read once. Why fused: the arrays
+// written are the whole cost; numpy's version makes about ten passes. Written as
+// whole-row selects, without branches, so that the compiler vectorises it; the result
+// equals repulsive_potential() cell for cell (checked by the tests).
+void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& params, Index r0,
+                   Index r1, double* attractive, double* repulsive, double* total,
+                   bool with_attractive) {
+  using Row = Eigen::Array<double, 1, Eigen::Dynamic>;
+  const Index cols = distance.cols();
+  const double half_xi = 0.5 * params.attractive_gain;
+  const double half_eta = 0.5 * params.repulsive_gain;
+  const double inv_rho0 = 1.0 / params.influence_distance;
+  Row dc2(cols);
+  for (Index c = 0; c < cols; ++c) {
+    const double dc = static_cast<double>(c - goal.col);
+    dc2(c) = dc * dc;
+  }
+  Row rep(cols);
+  for (Index r = r0; r < r1; ++r) {
+    const double dr = static_cast<double>(r - goal.row);
+    const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride(), cols);
+    const Row rho = d / params.distance_scale + params.distance_offset;
+    rep = (rho == 0.0).select(kInf, (rho <= params.influence_distance)
+                                        .select(half_eta * (rho.inverse() - inv_rho0).square(), 0.0));
+    const Index at = r * cols;
+    Eigen::Map<Row> out(total + at, cols);
+    if (attractive || with_attractive) {
+      const Row att = half_xi * (dc2 + dr * dr);
+      if (attractive) Eigen::Map<Row>(attractive + at, cols) = att;
+      out = with_attractive ? Row(att + rep) : rep;
+    } else {
+      out = rep;
+    }
+    if (repulsive) Eigen::Map<Row>(repulsive + at, cols) = rep;
+  }
+}
+
+constexpr Index kGrainCells = 1 << 15;
+
+}  // namespace
+
+FieldArray potential_field(FieldView distance, const Cell& goal, const FieldParams& params,
+                           bool attractive) {
+  params.validate();
+  require_non_empty(distance.rows(), distance.cols(), "distance");
+  require_in_bounds(distance.rows(), distance.cols(), goal, "goal");
+  FieldArray out(distance.rows(), distance.cols());
+  parallel_for(distance.rows(), std::max<Index>(1, kGrainCells / distance.cols()),
+               [&](Index r0, Index r1) {
+                 assemble_rows(distance, goal, params, r0, r1, nullptr, nullptr, out.data(),
+                               attractive);
+               });
+  return out;
+}
+
 void gradient(FieldView field, Eigen::Ref<FieldArray> d_row, Eigen::Ref<FieldArray> d_col) {
   const Index rows = field.rows();
   const Index cols = field.cols();
@@ -73,25 +132,29 @@ void gradient(FieldView field, Eigen::Ref<FieldArray> d_row, Eigen::Ref<FieldArr
   }
   // The same operations in the same order as numpy.gradient (edge_order=1), so the
   // results agree bit for bit, infinities and NaNs included.
-  if (rows == 1) {
-    d_row.setZero();
-  } else {
-    d_row.row(0) = field.row(1) - field.row(0);
-    for (Index r = 1; r + 1 < rows; ++r) d_row.row(r) = (field.row(r + 1) - field.row(r - 1)) / 2.0;
-    d_row.row(rows - 1) = field.row(rows - 1) - field.row(rows - 2);
-  }
-  if (cols == 1) {
-    d_col.setZero();
-  } else {
-    const Index inner = cols - 2;
-    for (Index r = 0; r < rows; ++r) {
+  parallel_for(rows, std::max<Index>(1, kGrainCells / cols), [&](Index r0, Index r1) {
+    for (Index r = r0; r < r1; ++r) {
+      if (rows == 1) {
+        d_row.row(r).setZero();
+      } else if (r == 0) {
+        d_row.row(0) = field.row(1) - field.row(0);
+      } else if (r == rows - 1) {
+        d_row.row(r) = field.row(r) - field.row(r - 1);
+      } else {
+        d_row.row(r) = (field.row(r + 1) - field.row(r - 1)) / 2.0;
+      }
       auto f = field.row(r);
       auto g = d_col.row(r);
+      if (cols == 1) {
+        g.setZero();
+        continue;
+      }
+      const Index inner = cols - 2;
       g(0) = f(1) - f(0);
       g.segment(1, inner) = (f.segment(2, inner) - f.segment(0, inner)) / 2.0;
       g(cols - 1) = f(cols - 1) - f(cols - 2);
     }
-  }
+  });
 }
 
 Fields fields_from_distance(FieldArray distance, const Cell& goal, const FieldParams& params) {
@@ -100,30 +163,18 @@ Fields fields_from_distance(FieldArray distance, const Cell& goal, const FieldPa
   require_in_bounds(distance.rows(), distance.cols(), goal, "goal");
   const Index rows = distance.rows();
   const Index cols = distance.cols();
-
   Fields f;
   f.goal = goal;
   f.params = params;
   f.attractive.resize(rows, cols);
   f.repulsive.resize(rows, cols);
+  f.total.resize(rows, cols);
   f.gradient_row.resize(rows, cols);
   f.gradient_col.resize(rows, cols);
-
-  // Attractive: 1/2 xi (dr^2 + dc^2), the column term shared by every row.
-  const double half_xi = 0.5 * params.attractive_gain;
-  Eigen::Array<double, 1, Eigen::Dynamic> dc2(cols);
-  for (Index c = 0; c < cols; ++c) {
-    const double dc = static_cast<double>(c - goal.col);
-    dc2(c) = dc * dc;
-  }
-  for (Index r = 0; r < rows; ++r) {
-    const double dr = static_cast<double>(r - goal.row);
-    f.attractive.row(r) = half_xi * (dc2 + dr * dr);
-  }
-
-  // Repulsive: elementwise on the distance transform.
-  f.repulsive = distance.unaryExpr([&params](double d) { return repulsive_potential(d, params); });
-  f.total = f.attractive + f.repulsive;
+  parallel_for(rows, std::max<Index>(1, kGrainCells / cols), [&](Index r0, Index r1) {
+    assemble_rows(distance, goal, params, r0, r1, f.attractive.data(), f.repulsive.data(),
+                  f.total.data(), true);
+  });
   gradient(f.total, f.gradient_row, f.gradient_col);
   f.distance = std::move(distance);
   return f;

@@ -24,12 +24,15 @@ from hapf_cpp import (
     PathMetrics,
     compute_fields,
     distance_transform,
+    get_num_threads,
     paper_map,
     path_collision_free,
     path_metrics,
     plan_apf,
     plan_astar,
     plan_hybrid,
+    potential_field,
+    set_num_threads,
 )
 from hapf_cpp import __version__ as __version__
 
@@ -49,10 +52,13 @@ __all__ = [
     "PathMetrics",
     "compute_fields",
     "distance_transform",
+    "get_num_threads",
     "paper_map",
     "path_collision_free",
     "path_metrics",
     "plan_apf",
     "plan_astar",
     "plan_hybrid",
+    "potential_field",
+    "set_num_threads",
 ]

@@ -16,7 +16,8 @@ EXAMPLES = {
     "fields": "example: hapf fields map1 --preset table1 --out results/fields",
     "scenarios": "example: hapf scenarios ../shared/benchmarks/movingai/scen/arena2.map.scen",
     "sweep": "example: hapf sweep --maps map1 map2 --methods apf hybrid "
-             "--param potential_weight=0,0.5,1 --out sweep.csv",
+             "--param potential_weight=0,0.5,1 --out sweep.csv\n"
+             "         hapf sweep --maps map1 --engine dask --scheduler tcp://127.0.0.1:8786",
 }
 
 
@@ -183,7 +184,8 @@ def _sweep(args: argparse.Namespace) -> int:
     if args.start and len(args.start) != len(args.goal or []):
         raise UserError("give as many --goal as --start")
     tasks = experiments.sweep_tasks(args.maps, args.methods, grid, pairs)
-    rows = list(experiments.sweep(tasks, workers=args.workers, progress=not args.quiet))
+    rows = list(experiments.sweep(tasks, workers=args.workers, progress=not args.quiet,
+                                  engine=args.engine, scheduler=args.scheduler))
     out = Path(args.out)
     for path in experiments.write_rows(rows, out.with_suffix("")):
         print(path)
@@ -264,6 +266,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--param", type=_param, action="append", metavar="NAME=V1,V2",
                    help="a parameter and its values; the grid is every combination")
     p.add_argument("--workers", type=int, help="processes (default: every core)")
+    p.add_argument("--engine", choices=experiments.ENGINES, default="processes",
+                   help="where runs execute: local processes, or a Dask cluster")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="the dask.distributed scheduler, with --engine dask")
     p.add_argument("--out", type=Path, default=Path("sweep.csv"), help="CSV path (JSON beside it)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_sweep)

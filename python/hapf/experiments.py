@@ -12,7 +12,7 @@ import json
 import os
 import sys
 import time
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from functools import lru_cache
@@ -380,28 +380,61 @@ def _reference(spec: str, goal: Cell) -> hapf_cpp.Fields:
     return hapf_cpp.compute_fields(g.occupancy, goal, hapf_cpp.FieldParams.paper_table2())
 
 
+#: Where a sweep's runs execute.
+ENGINES = ("processes", "dask")
+
+
 def sweep(
-    tasks: Sequence[Task], *, workers: int | None = None, progress: bool = False
+    tasks: Sequence[Task],
+    *,
+    workers: int | None = None,
+    progress: bool = False,
+    engine: str = "processes",
+    scheduler: str | None = None,
 ) -> Iterator[dict[str, Any]]:
-    """Run the tasks over ``workers`` processes (default: every core); rows come in task order."""
-    workers = workers or os.cpu_count() or 1
-    if workers < 1:
-        raise ValueError(f"workers must be >= 1, got {workers}")
+    """Run the tasks and yield their rows in task order.
+
+    ``engine="processes"`` (the default) uses ``workers`` local processes (default: every
+    core). ``engine="dask"`` sends them to the dask.distributed scheduler at ``scheduler``
+    (``pip install 'hapf[dask]'``); the rows are the same.
+    """
+    if engine not in ENGINES:
+        raise ValueError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     bar = _Progress(len(tasks)) if progress else None
-    if workers == 1 or len(tasks) <= 1:
-        results: Iterable[dict[str, Any]] = map(run_task, tasks)
-        for row in results:
-            if bar:
-                bar.step()
-            yield row
+    if engine == "dask":
+        rows = _dask_rows(tasks, scheduler)
     else:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            for row in pool.map(run_task, tasks, chunksize=max(1, len(tasks) // (8 * workers))):
-                if bar:
-                    bar.step()
-                yield row
+        workers = workers or os.cpu_count() or 1
+        if workers < 1:
+            raise ValueError(f"workers must be >= 1, got {workers}")
+        rows = _process_rows(tasks, workers)
+    for row in rows:
+        if bar:
+            bar.step()
+        yield row
     if bar:
         bar.close()
+
+
+def _process_rows(tasks: Sequence[Task], workers: int) -> Iterator[dict[str, Any]]:
+    if workers == 1 or len(tasks) <= 1:
+        yield from map(run_task, tasks)
+        return
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        yield from pool.map(run_task, tasks, chunksize=max(1, len(tasks) // (8 * workers)))
+
+
+def _dask_rows(tasks: Sequence[Task], scheduler: str | None) -> Iterator[dict[str, Any]]:
+    if not scheduler:
+        raise ValueError("engine 'dask' needs a scheduler address (e.g. tcp://127.0.0.1:8786)")
+    try:
+        from distributed import Client
+    except ImportError:
+        raise ValueError("engine 'dask' needs dask.distributed: pip install 'hapf[dask]'") from None
+    with Client(scheduler, timeout=30) as client:
+        # pure=False: equal tasks are still separate runs (their times differ).
+        for future in client.map(run_task, list(tasks), pure=False):
+            yield future.result()
 
 
 class _Progress:

@@ -261,3 +261,21 @@ def test_path_is_a_read_only_view():
     r = hapf.plan_astar(np.zeros((3, 3), bool), np.zeros((3, 3)), (0, 0), (2, 2))
     assert r.path.dtype == np.int64 and r.path.base is r and not r.path.flags.writeable
     assert repr(r).startswith("AStarResult(status=REACHED, cost=")
+
+
+def test_attractive_bound_is_optimal_and_checked(rng):
+    m = hapf.paper_map(2)
+    fp = hapf.FieldParams.paper_table2()
+    total = hapf.compute_fields(m.occupancy, m.goal, fp).total
+    for model in MODELS:
+        params = hapf.AStarParams(cost_model=model)
+        plain = hapf.plan_astar(m.occupancy, total, m.start, m.goal, params)
+        bounded = hapf.plan_astar(m.occupancy, total, m.start, m.goal, params,
+                                  attractive_gain=fp.attractive_gain)
+        assert bounded.cost == pytest.approx(plain.cost, rel=1e-12)
+        assert bounded.expansions < plain.expansions  # fewer, at the same (optimal) cost
+        planner = hapf.AStarPlanner(m.occupancy, total, params)
+        again = planner.plan(m.start, m.goal, attractive_gain=fp.attractive_gain)
+        assert again.cost == bounded.cost
+    with pytest.raises(ValueError, match="attractive_gain"):
+        hapf.plan_astar(m.occupancy, total, m.start, m.goal, attractive_gain=-1.0)

@@ -90,3 +90,26 @@ def test_sweep_task_errors():
         experiments.sweep_tasks(["map1"], ["hybrid"], {"colour": ["red"]})
     with pytest.raises(ValueError, match="neither a built-in"):
         experiments.sweep_tasks(["no_such_map"], ["hybrid"])
+
+
+def test_dask_engine_yields_the_same_rows_as_local_processes():
+    from distributed import LocalCluster
+
+    tasks = experiments.sweep_tasks(["open", "u_trap"], ["astar", "hybrid"],
+                                    {"potential_weight": [0.0, 2.0]})
+    local = list(experiments.sweep(tasks, workers=1))
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None, host="127.0.0.1") as cluster:
+        remote = list(experiments.sweep(tasks, engine="dask", scheduler=cluster.scheduler_address))
+    assert len(remote) == len(local) == 8
+    for a, b in zip(local, remote):
+        a.pop("time_ms"), b.pop("time_ms")
+        assert a == b
+
+
+def test_dask_engine_needs_a_scheduler():
+    tasks = experiments.sweep_tasks(["open"], ["astar"])
+    with pytest.raises(ValueError, match="scheduler"):
+        list(experiments.sweep(tasks, engine="dask"))
+    with pytest.raises(ValueError, match="engine"):
+        list(experiments.sweep(tasks, engine="spark"))

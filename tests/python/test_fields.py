@@ -209,3 +209,24 @@ def test_params_default_to_table2():
     np.testing.assert_array_equal(a.total, b.total)
     c = hapf.compute_fields(occupancy=occupancy, goal=(0, 4), params=None)
     np.testing.assert_array_equal(a.total, c.total)
+
+
+@pytest.mark.parametrize("params", PARAMS, ids=repr)
+def test_potential_field_equals_compute_fields(rng, params):
+    occupancy = rng.random((47, 61)) < 0.2
+    f = hapf.compute_fields(occupancy, (3, 50), params)
+    total = hapf.potential_field(f.distance, (3, 50), params)
+    repulsive = hapf.potential_field(f.distance, (3, 50), params, attractive=False)
+    np.testing.assert_array_equal(total, f.total)
+    np.testing.assert_array_equal(repulsive, f.repulsive)
+    assert total.flags.c_contiguous and total.dtype == np.float64
+
+
+def test_potential_field_validates():
+    d = np.ones((3, 3))
+    with pytest.raises(IndexError, match="goal"):
+        hapf.potential_field(d, (3, 0))
+    with pytest.raises(TypeError, match="distance"):
+        hapf.potential_field(d.astype(bool), (0, 0))
+    with pytest.raises(ValueError, match="distance_scale"):
+        hapf.FieldParams(distance_scale=0)

@@ -35,7 +35,7 @@ def test_collision_check():
 def test_metrics_come_with_every_plan():
     m = hapf.paper_map(1)
     r = hapf.plan_hybrid(m.occupancy, m.start, m.goal)
-    again = hapf.path_metrics(r.path, r.fields.distance, r.fields.total)
+    again = hapf.path_metrics(r.path, r.distance, r.potential_field)
     assert again.length == pytest.approx(r.length)
     assert again.min_clearance == r.metrics.min_clearance
     assert again.potential_cost == r.metrics.potential_cost

@@ -13,12 +13,24 @@
 // (Manhattan for 4-connectivity) never overestimates and is consistent: the first
 // expansion of the goal is optimal for the chosen model. heuristic_weight w > 1
 // (weighted A*) returns a path of cost at most w times the optimum, usually faster.
+//
+// When the caller knows more (the hybrid on the total field, where U >= U_att =
+// xi D^2 / 2 with D the Euclidean distance to the goal), plan() takes that attractive
+// gain and adds c max(D - sqrt 2, 0)^3 to the octile distance. It stays consistent: for
+// a step a -> b of length L <= sqrt 2, x = max(D_a - sqrt 2, 0) > y = max(D_b - sqrt 2, 0)
+// gives x - y <= L and x <= D_b, so c (x^3 - y^3) <= 3 c L x^2. The step's potential part
+// is at least L lambda xi x^2 / 2 (length_weighted: U(b) >= xi x^2 / 2; trapezoid: U(a)
+// and U(b) both are), or lambda xi x^2 / 2 (additive). Hence c = lambda xi / 6, and
+// lambda xi / (6 sqrt 2) for additive. Far from the goal the attractive part dominates
+// the cost, so the bound cuts the expansions by orders of magnitude.
 #pragma once
 
 #include "hapf/grid.hpp"
 #include "hapf/path_metrics.hpp"
 
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -78,14 +90,17 @@ struct AStarResult {
 class AStarPlanner {
  public:
   /// Views (not copies) of occupancy, potential and optionally the distance transform, all alive while the planner is.
+  /// check_potential = false skips the O(N) check of the potential, for callers that built it themselves (plan_hybrid).
   AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params = {},
-               std::optional<FieldMap> distance = std::nullopt);
+               std::optional<FieldMap> distance = std::nullopt, bool check_potential = true);
   /// Convenience: views of arrays that outlive the planner.
   AStarPlanner(const OccupancyArray& occupancy, const FieldArray& potential,
                const AStarParams& params = {});
 
   /// The optimal path from start to goal; throws std::out_of_range when either is off the grid.
-  AStarResult plan(const Cell& start, const Cell& goal);
+  /// attractive_gain > 0 promises potential(x) >= 1/2 attractive_gain |x - goal|^2 on free
+  /// cells (true of a total field built for this goal) and tightens the heuristic.
+  AStarResult plan(const Cell& start, const Cell& goal, double attractive_gain = 0.0);
 
   /// The current parameters.
   const AStarParams& params() const { return params_; }
@@ -102,8 +117,16 @@ class AStarPlanner {
     int dc;
     double length;
   };
-  double heuristic(Index cell, const Cell& goal) const;
-  bool move_allowed(Index r, Index c, const Move& m) const;
+  struct Heuristic {
+    double weight;  // heuristic_weight
+    double cubic;   // c of the attractive bound, 0 without it
+    int connectivity;
+  };
+  static double heuristic(const Heuristic& h, Index row, Index col, const Cell& goal);
+  static const Move* kMoves();
+  template <CostModel Model>
+  bool search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h, double lambda,
+              std::uint32_t open_mark, AStarResult& result);
   FieldView distance();
 
   OccupancyMap occupancy_;
@@ -113,16 +136,24 @@ class AStarPlanner {
   AStarParams params_;
   Index rows_;
   Index cols_;
-  // Search state, valid where stamp_ equals generation_: no clearing between queries.
-  std::vector<double> g_;
-  std::vector<std::int64_t> parent_;
-  std::vector<std::uint32_t> seen_;
-  std::vector<std::uint32_t> closed_;
+  // Search state. stamp_[i] is 2 * generation_ once cell i is on the open list and
+  // 2 * generation_ + 1 once it is expanded; any other value means "not seen in this
+  // query", so buffers need no clearing between queries. g_ and from_ (the move that
+  // reached the cell, 1 byte instead of an 8-byte parent index) are valid where seen.
+  // g_ and from_ are left uninitialised and stamp_ comes from calloc: the pages of a
+  // large map are then only touched where the search goes.
+  struct FreeDeleter {
+    void operator()(void* p) const { std::free(p); }
+  };
+  std::unique_ptr<double[]> g_;
+  std::unique_ptr<std::uint8_t[]> from_;
+  std::unique_ptr<std::uint32_t[], FreeDeleter> stamp_;
   std::uint32_t generation_ = 0;
 };
 
-/// One query on a new planner: the optimal path from start to goal on `potential`.
+/// One query on a new planner: the optimal path from start to goal on `potential` (attractive_gain as in AStarPlanner::plan).
 AStarResult plan_astar(OccupancyView occupancy, FieldView potential, const Cell& start,
-                       const Cell& goal, const AStarParams& params = {});
+                       const Cell& goal, const AStarParams& params = {},
+                       double attractive_gain = 0.0);
 
 }  // namespace hapf

@@ -54,6 +54,10 @@ Fields compute_fields(OccupancyView occupancy, const Cell& goal, const FieldPara
 /// The fields for a distance transform that is already known (`distance` is moved in).
 Fields fields_from_distance(FieldArray distance, const Cell& goal, const FieldParams& params = {});
 
+/// One potential from a known distance transform in a single pass: U_att + U_rep, or U_rep alone when `attractive` is false.
+FieldArray potential_field(FieldView distance, const Cell& goal, const FieldParams& params,
+                           bool attractive = true);
+
 /// Gradient of `field` along rows and columns: central differences inside, one-sided at the border, 0 along an axis of length 1.
 void gradient(FieldView field, Eigen::Ref<FieldArray> d_row, Eigen::Ref<FieldArray> d_col);
 

@@ -17,14 +17,17 @@ const char* to_string(HybridPotential potential);
 /// The potential choice named `name`; throws std::invalid_argument for an unknown name.
 HybridPotential hybrid_potential_from_string(const std::string& name);
 
-/// The fields and the search of one hybrid plan.
+/// The search of one hybrid plan and the two fields it needed.
 struct HybridResult {
-  AStarResult search;         ///< The A* outcome on the chosen field.
-  Fields fields;              ///< The fields the search ran on.
-  HybridPotential potential;  ///< Which field entered the cost.
+  AStarResult search;          ///< The A* outcome on the chosen field.
+  FieldArray distance;         ///< The distance transform, in cells.
+  FieldArray potential_field;  ///< The field that entered the cost.
+  FieldParams field_params;    ///< The parameters of the field.
+  Cell goal;                   ///< The goal the field was built for.
+  HybridPotential potential;   ///< Which field entered the cost.
 };
 
-/// Fields for `goal`, then A* from start to goal on the chosen field; throws on bad input.
+/// The distance transform, the chosen field for `goal` and A* on it (no other array is built); throws on bad input.
 HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell& goal,
                          const FieldParams& field_params = FieldParams::paper_table2(),
                          const AStarParams& astar_params = {},

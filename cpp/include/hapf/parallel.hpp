@@ -1,0 +1,18 @@
+// A minimal fork-join loop for the grid passes (distance transform, field assembly).
+#pragma once
+
+#include "hapf/grid.hpp"
+
+#include <functional>
+
+namespace hapf {
+
+/// Threads that grid passes use; 0 (the default) means one per hardware thread.
+void set_num_threads(int threads);
+/// The threads a pass over `work` items of `grain` each may use (at least 1).
+int num_threads(Index work, Index grain);
+
+/// Calls body(begin, end) on disjoint chunks covering [0, n), on up to num_threads threads.
+void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>& body);
+
+}  // namespace hapf
