@@ -17,6 +17,7 @@ endif()
 option(HAPF_BUILD_PYTHON "Build the hapf_cpp Python module" ${_hapf_default_python})
 option(HAPF_BUILD_TESTS "Build the GoogleTest suite" ${_hapf_default_tests})
 option(HAPF_BUILD_BENCH "Build hapf_bench (Google Benchmark)" ${_hapf_default_tests})
+option(HAPF_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -33,4 +34,8 @@ endif()
 
 if(HAPF_BUILD_BENCH)
   add_subdirectory(benchmarks/cpp)
+endif()
+
+if(HAPF_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,5 +1,7 @@
 # make demo: set up everything, then reproduce the paper into results/.
-# make test: set up everything, then run every test (GoogleTest, ruff, pytest).
+# make test: set up everything, then run every test: GoogleTest (plain and under
+# ASan/UBSan), the libFuzzer targets, ruff, and pytest (with the Hypothesis fuzzing).
+SHELL := /bin/bash
 VENV ?= .venv
 BIN := $(CURDIR)/$(VENV)/bin
 STAMP := $(VENV)/.hapf-installed
@@ -9,12 +11,12 @@ SOURCES := $(shell find cpp bindings python -type f -not -path '*/__pycache__/*'
 export MPLBACKEND := Agg
 export CMAKE_BUILD_PARALLEL_LEVEL ?= 2
 
-.PHONY: demo test test-cpp test-python lint setup bench bench-cpp clean
+.PHONY: demo test test-cpp test-sanitizers test-fuzz test-python lint setup bench bench-cpp clean
 
 demo: $(STAMP)
 	$(BIN)/hapf reproduce --out results
 
-test: test-cpp lint test-python
+test: test-cpp test-sanitizers test-fuzz lint test-python
 
 setup: $(STAMP)
 
@@ -24,6 +26,20 @@ $(STAMP): $(SOURCES)
 
 test-cpp: $(STAMP)
 	PATH="$(BIN):$$PATH" cmake --workflow --preset dev
+
+# The GoogleTest suite again under AddressSanitizer and UndefinedBehaviorSanitizer:
+# any report fails the run.
+test-sanitizers: $(STAMP)
+	PATH="$(BIN):$$PATH" cmake --workflow --preset asan
+
+# The libFuzzer targets, FUZZ_SECONDS each (any crash or oracle mismatch fails).
+FUZZ_SECONDS ?= 15
+test-fuzz: $(STAMP)
+	PATH="$(BIN):$$PATH" cmake --preset fuzz >/dev/null
+	PATH="$(BIN):$$PATH" cmake --build --preset fuzz
+	mkdir -p build/fuzz/corpus/edt build/fuzz/corpus/astar
+	build/fuzz/tests/fuzz/fuzz_distance_transform -max_total_time=$(FUZZ_SECONDS) -seed=1 -max_len=80 build/fuzz/corpus/edt 2>&1 | grep -E "^(Done|INFO: -max_total)|ERROR|SUMMARY" ; test $${PIPESTATUS[0]} -eq 0
+	build/fuzz/tests/fuzz/fuzz_astar -max_total_time=$(FUZZ_SECONDS) -seed=1 -max_len=300 build/fuzz/corpus/astar 2>&1 | grep -E "^(Done|INFO: -max_total)|ERROR|SUMMARY" ; test $${PIPESTATUS[0]} -eq 0
 
 lint: $(STAMP)
 	$(BIN)/ruff check python tests/python scripts

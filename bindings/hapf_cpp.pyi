@@ -133,6 +133,7 @@ class ApfStatus:
     COLLISION: ClassVar[ApfStatus]
     MAX_ITERATIONS: ClassVar[ApfStatus]
     START_BLOCKED: ClassVar[ApfStatus]
+    TIME_LIMIT: ClassVar[ApfStatus]
     @property
     def name(self) -> str: ...
     @property
@@ -146,6 +147,7 @@ class ApfParams:
     gradient_tolerance: float
     oscillation_window: int
     oscillation_radius: float
+    time_limit: float
     def __init__(
         self,
         *,
@@ -156,6 +158,7 @@ class ApfParams:
         gradient_tolerance: float = 1e-9,
         oscillation_window: int = 20,
         oscillation_radius: float = 2.0,
+        time_limit: float = 0.0,
     ) -> None: ...
     def validate(self) -> None: ...
 
@@ -180,6 +183,8 @@ class AStarStatus:
     NO_PATH: ClassVar[AStarStatus]
     START_BLOCKED: ClassVar[AStarStatus]
     GOAL_BLOCKED: ClassVar[AStarStatus]
+    EXPANSION_LIMIT: ClassVar[AStarStatus]
+    TIME_LIMIT: ClassVar[AStarStatus]
     @property
     def name(self) -> str: ...
     @property
@@ -193,6 +198,8 @@ class AStarParams:
     heuristic_weight: float
     record_expanded: bool
     compute_metrics: bool
+    max_expansions: int
+    time_limit: float
     def __init__(
         self,
         *,
@@ -203,6 +210,8 @@ class AStarParams:
         heuristic_weight: float = 1.0,
         record_expanded: bool = False,
         compute_metrics: bool = True,
+        max_expansions: int = 0,
+        time_limit: float = 0.0,
     ) -> None: ...
     def validate(self) -> None: ...
 
@@ -272,3 +281,5 @@ def plan_hybrid(
 
 def set_num_threads(threads: int) -> None: ...
 def get_num_threads() -> int: ...
+def set_memory_limit(bytes: int) -> None: ...
+def get_memory_limit() -> int: ...

@@ -8,6 +8,7 @@ add_library(hapf_core STATIC
   src/astar.cpp
   src/hybrid.cpp
   src/parallel.cpp
+  src/memory.cpp
 )
 add_library(hapf::core ALIAS hapf_core)
 target_include_directories(hapf_core PUBLIC

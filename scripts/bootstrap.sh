@@ -8,7 +8,8 @@ VENV=${VENV:-.venv}
 PYTHON=${PYTHON:-python3}
 
 need=()
-for pkg in g++ make libeigen3-dev libgtest-dev libbenchmark-dev; do
+# clang and its runtime are for the libFuzzer targets; gcc's ASan/UBSan come with g++.
+for pkg in g++ make libeigen3-dev libgtest-dev libbenchmark-dev clang libclang-rt-14-dev; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || need+=("$pkg")
 done
 # Debian ships venv/ensurepip and the C headers apart from the interpreter.

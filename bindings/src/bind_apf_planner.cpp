@@ -21,7 +21,7 @@ std::string repr(const ApfParams& p) {
          ", sampling='" + sampling_name(p.sampling) + "', gradient_tolerance=" +
          float_repr(p.gradient_tolerance) + ", oscillation_window=" +
          std::to_string(p.oscillation_window) + ", oscillation_radius=" +
-         float_repr(p.oscillation_radius) + ")";
+         float_repr(p.oscillation_radius) + ", time_limit=" + float_repr(p.time_limit) + ")";
 }
 
 
@@ -36,14 +36,15 @@ void bind_apf_planner(py::module_& m) {
       .value("COLLISION", ApfStatus::COLLISION,
              "The next step would enter an obstacle or leave the grid.")
       .value("MAX_ITERATIONS", ApfStatus::MAX_ITERATIONS, "max_iterations steps were taken.")
-      .value("START_BLOCKED", ApfStatus::START_BLOCKED, "The start cell is an obstacle.");
+      .value("START_BLOCKED", ApfStatus::START_BLOCKED, "The start cell is an obstacle.")
+      .value("TIME_LIMIT", ApfStatus::TIME_LIMIT, "time_limit seconds passed first.");
 
   py::class_<ApfParams>(m, "ApfParams", "Parameters of the APF gradient planner (cells).")
       .def(py::init([](double step, int max_iterations, double goal_tolerance,
                        const std::string& sampling, double gradient_tolerance,
-                       int oscillation_window, double oscillation_radius) {
+                       int oscillation_window, double oscillation_radius, double time_limit) {
              ApfParams p{step, max_iterations, goal_tolerance, sampling_from(sampling),
-                         gradient_tolerance, oscillation_window, oscillation_radius};
+                         gradient_tolerance, oscillation_window, oscillation_radius, time_limit};
              p.validate();
              return p;
            }),
@@ -54,6 +55,7 @@ void bind_apf_planner(py::module_& m) {
            py::arg("gradient_tolerance") = ApfParams{}.gradient_tolerance,
            py::arg("oscillation_window") = ApfParams{}.oscillation_window,
            py::arg("oscillation_radius") = ApfParams{}.oscillation_radius,
+           py::arg("time_limit") = ApfParams{}.time_limit,
            "APF parameters; ValueError names any parameter out of range.")
       .def_property("step", [](const ApfParams& p) { return p.step; },
                     &set_checked<ApfParams, double, &ApfParams::step>, "Step length in cells, > 0.")
@@ -75,6 +77,9 @@ void bind_apf_planner(py::module_& m) {
       .def_property("oscillation_radius", [](const ApfParams& p) { return p.oscillation_radius; },
                     &set_checked<ApfParams, double, &ApfParams::oscillation_radius>,
                     "Progress means leaving this radius (cells) within the window.")
+      .def_property("time_limit", [](const ApfParams& p) { return p.time_limit; },
+                    &set_checked<ApfParams, double, &ApfParams::time_limit>,
+                    "Stop with TIME_LIMIT after this many seconds (0: no limit).")
       .def("validate", &ApfParams::validate, "Raises ValueError naming a parameter out of range.")
       .def("__repr__", [](const ApfParams& p) { return repr(p); });
 

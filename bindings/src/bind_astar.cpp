@@ -15,7 +15,9 @@ std::string repr(const AStarParams& p) {
          ", corner_cutting=" + (p.corner_cutting ? "True" : "False") +
          ", heuristic_weight=" + float_repr(p.heuristic_weight) +
          ", record_expanded=" + (p.record_expanded ? "True" : "False") +
-         ", compute_metrics=" + (p.compute_metrics ? "True" : "False") + ")";
+         ", compute_metrics=" + (p.compute_metrics ? "True" : "False") +
+         ", max_expansions=" + std::to_string(p.max_expansions) +
+         ", time_limit=" + float_repr(p.time_limit) + ")";
 }
 
 
@@ -35,7 +37,11 @@ void bind_astar(py::module_& m) {
       .value("REACHED", AStarStatus::REACHED, "An optimal path for the cost model was found.")
       .value("NO_PATH", AStarStatus::NO_PATH, "The goal cannot be reached from the start.")
       .value("START_BLOCKED", AStarStatus::START_BLOCKED, "The start cell is an obstacle.")
-      .value("GOAL_BLOCKED", AStarStatus::GOAL_BLOCKED, "The goal cell is an obstacle.");
+      .value("GOAL_BLOCKED", AStarStatus::GOAL_BLOCKED, "The goal cell is an obstacle.")
+      .value("EXPANSION_LIMIT", AStarStatus::EXPANSION_LIMIT,
+             "max_expansions cells were expanded without reaching the goal.")
+      .value("TIME_LIMIT", AStarStatus::TIME_LIMIT,
+             "time_limit seconds passed without reaching the goal.");
 
   py::class_<AStarParams>(m, "AStarParams",
                           "A* parameters. Edge cost a -> b with step length L and lambda = "
@@ -44,9 +50,10 @@ void bind_astar(py::module_& m) {
                           "L (1 + lambda (U(a) + U(b)) / 2) (scikit-image MCP_Geometric).")
       .def(py::init([](const std::string& cost_model, double potential_weight, int connectivity,
                        bool corner_cutting, double heuristic_weight, bool record_expanded,
-                       bool compute_metrics) {
+                       bool compute_metrics, std::int64_t max_expansions, double time_limit) {
              AStarParams p{cost_model_from_string(cost_model), potential_weight, connectivity,
-                           corner_cutting, heuristic_weight, record_expanded, compute_metrics};
+                           corner_cutting, heuristic_weight, record_expanded, compute_metrics,
+                           max_expansions, time_limit};
              p.validate();
              return p;
            }),
@@ -57,6 +64,8 @@ void bind_astar(py::module_& m) {
            py::arg("heuristic_weight") = AStarParams{}.heuristic_weight,
            py::arg("record_expanded") = AStarParams{}.record_expanded,
            py::arg("compute_metrics") = AStarParams{}.compute_metrics,
+           py::arg("max_expansions") = AStarParams{}.max_expansions,
+           py::arg("time_limit") = AStarParams{}.time_limit,
            "A* parameters; ValueError names any parameter out of range.")
       .def_property(
           "cost_model", [](const AStarParams& p) { return std::string(to_string(p.cost_model)); },
@@ -80,6 +89,12 @@ void bind_astar(py::module_& m) {
       .def_property("compute_metrics", [](const AStarParams& p) { return p.compute_metrics; },
                     &set_checked<AStarParams, bool, &AStarParams::compute_metrics>,
                     "Fill result.metrics (needs the distance transform).")
+      .def_property("max_expansions", [](const AStarParams& p) { return p.max_expansions; },
+                    &set_checked<AStarParams, std::int64_t, &AStarParams::max_expansions>,
+                    "Stop with EXPANSION_LIMIT after this many expansions (0: no limit).")
+      .def_property("time_limit", [](const AStarParams& p) { return p.time_limit; },
+                    &set_checked<AStarParams, double, &AStarParams::time_limit>,
+                    "Stop with TIME_LIMIT after this many seconds (0: no limit).")
       .def("validate", &AStarParams::validate, "Raises ValueError naming a parameter out of range.")
       .def("__repr__", [](const AStarParams& p) { return repr(p); });
 

@@ -1,5 +1,6 @@
 #include "arrays.hpp"
 #include "hapf/distance_transform.hpp"
+#include "hapf/memory.hpp"
 
 namespace hapf::py_bind {
 
@@ -8,6 +9,8 @@ void bind_distance_transform(py::module_& m) {
       "distance_transform",
       [](const py::handle& occupancy) {
         const BorrowedOccupancy occ = borrow_occupancy(occupancy);
+        require_memory(occ.array.shape(0), occ.array.shape(1), kDistanceBytesPerCell,
+                       "distance_transform");
         std::unique_ptr<FieldArray> out =
             FieldRecycler::instance().take(occ.array.shape(0), occ.array.shape(1));
         {

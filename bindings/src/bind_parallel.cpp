@@ -1,4 +1,5 @@
 #include "arrays.hpp"
+#include "hapf/memory.hpp"
 #include "hapf/parallel.hpp"
 
 namespace hapf::py_bind {
@@ -14,6 +15,17 @@ void bind_parallel(py::module_& m) {
       "Threads that one call's grid passes (distance transform, fields) may use; 0, the default, "
       "means one per hardware thread. Calls from several Python threads run in parallel anyway: "
       "every call that loops over a grid releases the GIL.");
+  m.def(
+      "set_memory_limit",
+      [](std::int64_t bytes) {
+        if (bytes < 0) throw py::value_error("bytes must be >= 0, got " + std::to_string(bytes));
+        set_memory_limit(static_cast<std::size_t>(bytes));
+      },
+      py::arg("bytes"),
+      "Bytes one call may allocate; a call that would need more raises MemoryError naming the "
+      "sizes, before allocating. 0, the default, means the memory available at the time.");
+  m.def("get_memory_limit", []() { return memory_limit(); },
+        "Bytes one call may allocate at the moment.");
   m.def(
       "get_num_threads", []() { return num_threads(1 << 30, 1); },
       "Threads that one call's grid passes use at most.");

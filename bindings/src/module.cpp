@@ -1,4 +1,6 @@
 // hapf_cpp: the compiled core of hapf. Converts and forwards only.
+#include "hapf/memory.hpp"
+
 #include <pybind11/pybind11.h>
 
 namespace py = pybind11;
@@ -20,6 +22,14 @@ PYBIND11_MODULE(hapf_cpp, m) {
       "Compiled core of hapf: grid maps, the exact Euclidean distance transform and the "
       "artificial potential fields, the APF planner and A* on potential costs. Cells are (row, col), arrays row-major, distances in cells.";
   m.attr("__version__") = HAPF_VERSION;
+  // A refusal for lack of memory is MemoryError, with the sizes in its message.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const hapf::MemoryLimitExceeded& e) {
+      PyErr_SetString(PyExc_MemoryError, e.what());
+    }
+  });
   hapf::py_bind::bind_grid(m);
   hapf::py_bind::bind_distance_transform(m);
   hapf::py_bind::bind_fields(m);

@@ -1,6 +1,7 @@
 #include "hapf/apf_planner.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -68,6 +69,7 @@ const char* to_string(ApfStatus status) {
     case ApfStatus::COLLISION: return "COLLISION";
     case ApfStatus::MAX_ITERATIONS: return "MAX_ITERATIONS";
     case ApfStatus::START_BLOCKED: return "START_BLOCKED";
+    case ApfStatus::TIME_LIMIT: return "TIME_LIMIT";
   }
   return "UNKNOWN";
 }
@@ -89,6 +91,9 @@ void ApfParams::validate() const {
   if (!(std::isfinite(oscillation_radius) && oscillation_radius >= 0.0)) {
     throw_invalid("oscillation_radius", "finite and >= 0", oscillation_radius);
   }
+  if (!(std::isfinite(time_limit) && time_limit >= 0.0)) {
+    throw_invalid("time_limit", "finite and >= 0 (0: no limit)", time_limit);
+  }
 }
 
 ApfResult plan_apf(const Fields& fields, const Cell& start, const Cell& goal,
@@ -107,6 +112,9 @@ ApfResult plan_apf(const Fields& fields, const Cell& start, const Cell& goal,
   if (!is_free(fields.distance, route.back())) {
     result.status = ApfStatus::START_BLOCKED;
   } else {
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(params.time_limit));
     // Algorithm 1, lines 10-14: while not at the goal and within max_iterations, step down -grad U.
     for (;;) {
       const Point current = route.back();
@@ -116,6 +124,11 @@ ApfResult plan_apf(const Fields& fields, const Cell& start, const Cell& goal,
         break;
       }
       if (result.iterations >= params.max_iterations) break;  // MAX_ITERATIONS
+      if (params.time_limit > 0.0 && (result.iterations & 63) == 0 &&
+          std::chrono::steady_clock::now() > deadline) {
+        result.status = ApfStatus::TIME_LIMIT;
+        break;
+      }
       // Step 2: the descent direction at the current position.
       const Point g = descent_direction(fields, current, params.sampling);
       const double norm = g.norm();

@@ -1,7 +1,9 @@
 #include "hapf/astar.hpp"
 
 #include "hapf/distance_transform.hpp"
+#include "hapf/memory.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <algorithm>
@@ -43,6 +45,8 @@ const char* to_string(AStarStatus status) {
     case AStarStatus::NO_PATH: return "NO_PATH";
     case AStarStatus::START_BLOCKED: return "START_BLOCKED";
     case AStarStatus::GOAL_BLOCKED: return "GOAL_BLOCKED";
+    case AStarStatus::EXPANSION_LIMIT: return "EXPANSION_LIMIT";
+    case AStarStatus::TIME_LIMIT: return "TIME_LIMIT";
   }
   return "UNKNOWN";
 }
@@ -71,6 +75,10 @@ void AStarParams::validate() const {
   if (connectivity != 4 && connectivity != 8) throw_invalid("connectivity", "4 or 8", connectivity);
   if (!(std::isfinite(heuristic_weight) && heuristic_weight >= 1.0)) {
     throw_invalid("heuristic_weight", "finite and >= 1", heuristic_weight);
+  }
+  if (max_expansions < 0) throw_invalid("max_expansions", ">= 0 (0: no limit)", static_cast<double>(max_expansions));
+  if (!(std::isfinite(time_limit) && time_limit >= 0.0)) {
+    throw_invalid("time_limit", "finite and >= 0 (0: no limit)", time_limit);
   }
 }
 
@@ -116,6 +124,7 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
   if (rows_ * cols_ > static_cast<Index>(std::numeric_limits<std::uint32_t>::max())) {
     throw std::invalid_argument("occupancy has more than 2^32 - 1 cells");
   }
+  require_memory(rows_, cols_, 13.0, "AStarPlanner");  // g (8), move (1), stamp (4)
   const auto n = static_cast<size_t>(rows_ * cols_);
   g_.reset(new double[n]);
   from_.reset(new std::uint8_t[n]);
@@ -165,7 +174,7 @@ const AStarPlanner::Move* AStarPlanner::kMoves() {
 }
 
 template <CostModel Model>
-bool AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h,
+AStarPlanner::Outcome AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h,
                           double lambda, std::uint32_t open_mark, AStarResult& result) {
   const std::uint32_t closed_mark = open_mark + 1;
   const Move* moves = kMoves();
@@ -183,6 +192,11 @@ bool AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const
   g_[start_id] = 0.0;
   stamp_[start_id] = open_mark;
   push(heuristic(h, start_id / cols_, start_id % cols_, goal), 0.0, start_id);
+  const std::int64_t max_expansions = params_.max_expansions;
+  const bool timed = params_.time_limit > 0.0;
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(timed ? params_.time_limit : 0.0));
 
   // Algorithm 2, lines 6-15.
   while (!heap.empty()) {
@@ -191,10 +205,20 @@ bool AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const
     const Index cur = heap.back().cell;
     heap.pop_back();
     if (stamp_[cur] == closed_mark) continue;  // superseded (see OpenEntry)
+    // Step 2: the goal popped is optimal (consistent heuristic).
+    if (cur == goal_id) {
+      stamp_[cur] = closed_mark;
+      ++result.expansions;
+      return Outcome::REACHED;
+    }
+    // Bounded work: the limits are checked before an expansion; the clock only every
+    // 1024 expansions, so that it costs nothing measurable.
+    if (max_expansions > 0 && result.expansions >= max_expansions) return Outcome::EXPANSION_LIMIT;
+    if (timed && (result.expansions & 1023) == 0 && std::chrono::steady_clock::now() > deadline) {
+      return Outcome::TIME_LIMIT;
+    }
     stamp_[cur] = closed_mark;
     ++result.expansions;
-    // Step 2: the goal popped is optimal (consistent heuristic).
-    if (cur == goal_id) return true;
     // Step 3: relax every allowed neighbour with the model's edge cost.
     const Index r = cur / cols_;
     const Index c = cur % cols_;
@@ -233,7 +257,7 @@ bool AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const
       }
     }
   }
-  return false;
+  return Outcome::EXHAUSTED;
 }
 
 AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attractive_gain) {
@@ -269,17 +293,17 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attra
   const Index start_id = start.row * cols_ + start.col;
   const Index goal_id = goal.row * cols_ + goal.col;
 
-  bool reached = false;
+  Outcome outcome = Outcome::EXHAUSTED;
   switch (model) {
     case CostModel::ADDITIVE:
-      reached = search<CostModel::ADDITIVE>(start_id, goal_id, goal, h, lambda, open_mark, result);
+      outcome = search<CostModel::ADDITIVE>(start_id, goal_id, goal, h, lambda, open_mark, result);
       break;
     case CostModel::LENGTH_WEIGHTED:
-      reached =
+      outcome =
           search<CostModel::LENGTH_WEIGHTED>(start_id, goal_id, goal, h, lambda, open_mark, result);
       break;
     case CostModel::TRAPEZOID:
-      reached = search<CostModel::TRAPEZOID>(start_id, goal_id, goal, h, lambda, open_mark, result);
+      outcome = search<CostModel::TRAPEZOID>(start_id, goal_id, goal, h, lambda, open_mark, result);
       break;
   }
 
@@ -289,8 +313,10 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attra
       result.expanded.data()[i] = stamp_[i] == closed_mark ? 1 : 0;
     }
   }
-  if (!reached) {
-    result.status = AStarStatus::NO_PATH;
+  if (outcome != Outcome::REACHED) {
+    result.status = outcome == Outcome::EXHAUSTED         ? AStarStatus::NO_PATH
+                    : outcome == Outcome::EXPANSION_LIMIT ? AStarStatus::EXPANSION_LIMIT
+                                                          : AStarStatus::TIME_LIMIT;
     return result;
   }
 

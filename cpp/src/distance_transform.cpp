@@ -1,5 +1,6 @@
 #include "hapf/distance_transform.hpp"
 
+#include "hapf/memory.hpp"
 #include "hapf/parallel.hpp"
 
 #include <algorithm>
@@ -123,6 +124,7 @@ void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out
   if (out.rows() != occupancy.rows() || out.cols() != occupancy.cols()) {
     throw std::invalid_argument("distance_transform: output shape differs from occupancy shape");
   }
+  require_memory(occupancy.rows(), occupancy.cols(), 4.0, "distance_transform (scratch)");
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
   // Columns are independent in step 1 and rows in step 2: each splits across threads.
@@ -139,6 +141,7 @@ void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out
 
 FieldArray distance_transform(OccupancyView occupancy) {
   require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
+  require_memory(occupancy.rows(), occupancy.cols(), kDistanceBytesPerCell, "distance_transform");
   FieldArray out(occupancy.rows(), occupancy.cols());
   distance_transform_into(occupancy, out);
   return out;

@@ -1,6 +1,7 @@
 #include "hapf/fields.hpp"
 
 #include "hapf/distance_transform.hpp"
+#include "hapf/memory.hpp"
 #include "hapf/parallel.hpp"
 
 #include <cmath>
@@ -61,6 +62,9 @@ double repulsive_potential(double distance, const FieldParams& params) {
   const double rho = params.rho(distance);
   if (rho > params.influence_distance) return 0.0;
   if (rho == 0.0) return kInf;  // On an obstacle with offset 0: the barrier is infinite.
+  // Why: for a tiny rho, 1 / rho overflows to inf and 0 * inf would be NaN (found by the
+  // fuzzer). Without a repulsive gain there is no repulsion.
+  if (params.repulsive_gain == 0.0) return 0.0;
   const double excess = 1.0 / rho - 1.0 / params.influence_distance;
   return 0.5 * params.repulsive_gain * excess * excess;
 }
@@ -90,8 +94,12 @@ void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& para
     const double dr = static_cast<double>(r - goal.row);
     const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride(), cols);
     const Row rho = d / params.distance_scale + params.distance_offset;
-    rep = (rho == 0.0).select(kInf, (rho <= params.influence_distance)
-                                        .select(half_eta * (rho.inverse() - inv_rho0).square(), 0.0));
+    if (half_eta == 0.0) {
+      rep = (rho == 0.0).select(kInf, Row::Zero(cols));  // as in repulsive_potential
+    } else {
+      rep = (rho == 0.0).select(kInf, (rho <= params.influence_distance)
+                                          .select(half_eta * (rho.inverse() - inv_rho0).square(), 0.0));
+    }
     const Index at = r * cols;
     Eigen::Map<Row> out(total + at, cols);
     if (attractive || with_attractive) {
@@ -114,6 +122,7 @@ FieldArray potential_field(FieldView distance, const Cell& goal, const FieldPara
   params.validate();
   require_non_empty(distance.rows(), distance.cols(), "distance");
   require_in_bounds(distance.rows(), distance.cols(), goal, "goal");
+  require_memory(distance.rows(), distance.cols(), 8.0, "potential_field");
   FieldArray out(distance.rows(), distance.cols());
   parallel_for(distance.rows(), std::max<Index>(1, kGrainCells / distance.cols()),
                [&](Index r0, Index r1) {
@@ -185,6 +194,7 @@ Fields compute_fields(OccupancyView occupancy, const Cell& goal, const FieldPara
   params.validate();
   require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
   require_in_bounds(occupancy.rows(), occupancy.cols(), goal, "goal");
+  require_memory(occupancy.rows(), occupancy.cols(), 6 * 8.0 + 4.0, "compute_fields");
   return fields_from_distance(distance_transform(occupancy), goal, params);
 }
 

@@ -1,6 +1,7 @@
 #include "hapf/hybrid.hpp"
 
 #include "hapf/distance_transform.hpp"
+#include "hapf/memory.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -28,6 +29,8 @@ HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell&
   require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
   require_in_bounds(occupancy.rows(), occupancy.cols(), start, "start");
   require_in_bounds(occupancy.rows(), occupancy.cols(), goal, "goal");
+  // Distance, field, EDT scratch and the A* state (astar.hpp), at most.
+  require_memory(occupancy.rows(), occupancy.cols(), 8 + 8 + 4 + 13, "plan_hybrid");
   HybridResult result;
   result.field_params = field_params;
   result.goal = goal;

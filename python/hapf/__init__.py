@@ -24,6 +24,7 @@ from hapf_cpp import (
     PathMetrics,
     compute_fields,
     distance_transform,
+    get_memory_limit,
     get_num_threads,
     paper_map,
     path_collision_free,
@@ -32,6 +33,7 @@ from hapf_cpp import (
     plan_astar,
     plan_hybrid,
     potential_field,
+    set_memory_limit,
     set_num_threads,
 )
 from hapf_cpp import __version__ as __version__
@@ -52,6 +54,7 @@ __all__ = [
     "PathMetrics",
     "compute_fields",
     "distance_transform",
+    "get_memory_limit",
     "get_num_threads",
     "paper_map",
     "path_collision_free",
@@ -60,5 +63,6 @@ __all__ = [
     "plan_astar",
     "plan_hybrid",
     "potential_field",
+    "set_memory_limit",
     "set_num_threads",
 ]

@@ -184,10 +184,10 @@ def _sweep(args: argparse.Namespace) -> int:
     if args.start and len(args.start) != len(args.goal or []):
         raise UserError("give as many --goal as --start")
     tasks = experiments.sweep_tasks(args.maps, args.methods, grid, pairs)
-    rows = list(experiments.sweep(tasks, workers=args.workers, progress=not args.quiet,
-                                  engine=args.engine, scheduler=args.scheduler))
-    out = Path(args.out)
-    for path in experiments.write_rows(rows, out.with_suffix("")):
+    paths = experiments.sweep_to_files(tasks, args.out, resume=args.resume, workers=args.workers,
+                                       progress=not args.quiet, engine=args.engine,
+                                       scheduler=args.scheduler)
+    for path in paths:
         print(path)
     return 0
 
@@ -272,6 +272,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the dask.distributed scheduler, with --engine dask")
     p.add_argument("--out", type=Path, default=Path("sweep.csv"), help="CSV path (JSON beside it)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--resume", action="store_true",
+                   help="keep the rows an interrupted sweep into --out finished; run the rest")
     p.set_defaults(run=_sweep)
     return parser
 

@@ -31,11 +31,12 @@ METHODS = ("apf", "astar", "hybrid")
 _FIELD_KEYS = ("attractive_gain", "repulsive_gain", "influence_distance", "distance_scale",
                "distance_offset")
 _APF_KEYS = ("step", "max_iterations", "goal_tolerance", "sampling", "gradient_tolerance",
-             "oscillation_window", "oscillation_radius")
+             "oscillation_window", "oscillation_radius", "time_limit")
 _ASTAR_KEYS = ("cost_model", "potential_weight", "connectivity", "corner_cutting",
-               "heuristic_weight")
+               "heuristic_weight", "max_expansions", "time_limit")
 #: Every parameter name a run accepts: the field preset, the field, APF and A* parameters.
-PARAMETERS = ("fields", "potential", *_FIELD_KEYS, *_APF_KEYS, *_ASTAR_KEYS)
+PARAMETERS = tuple(dict.fromkeys(("fields", "potential", *_FIELD_KEYS, *_APF_KEYS,
+                                  *_ASTAR_KEYS)))
 #: Columns of a result row, in order.
 COLUMNS = ("map", "method", "variant", "start", "goal", "status", "reached", "path_length",
            "min_clearance", "mean_clearance", "smoothness", "potential_cost", "iterations",
@@ -334,6 +335,10 @@ class Task:
     method: str
     params: tuple[tuple[str, Any], ...]
 
+    def key(self) -> str:
+        """The run's identity, equal to the row_key of the row it produces."""
+        return task_key(self.map, self.start, self.goal, self.method, dict(self.params))
+
 
 def sweep_tasks(
     map_specs: Sequence[str],
@@ -364,6 +369,74 @@ def sweep_tasks(
                     )
             tasks.append(Task(spec, tuple(s), tuple(t), method, tuple(sorted(combo.items()))))
     return tasks
+
+
+def task_key(map_name: str, start: Any, goal: Any, method: str, params: dict[str, Any]) -> str:
+    """The identity of a run, the same for a Task and for the row it produced."""
+    return json.dumps([map_name, list(start), list(goal), method, dict(sorted(params.items()))])
+
+
+def row_key(row: dict[str, Any]) -> str:
+    """The task_key of a result row."""
+    return task_key(row["map"], row["start"], row["goal"], row["method"], row["params"])
+
+
+def journal_path(out: str | os.PathLike[str]) -> Path:
+    """Where a sweep writing ``out`` keeps its finished rows until it is done."""
+    out = Path(out)
+    return out.with_name(out.stem + ".partial.jsonl")
+
+
+def read_finished(out: str | os.PathLike[str]) -> dict[str, dict[str, Any]]:
+    """Rows an earlier sweep into ``out`` finished: its JSON output and its journal.
+
+    A journal line cut short by an interruption is ignored.
+    """
+    out = Path(out)
+    rows: dict[str, dict[str, Any]] = {}
+    final = out.with_suffix(".json")
+    if final.is_file():
+        for row in json.loads(final.read_text()):
+            rows[row_key(row)] = row
+    journal = journal_path(out)
+    if journal.is_file():
+        for line in journal.read_text().splitlines():
+            try:
+                row = json.loads(line)
+            except json.JSONDecodeError:
+                continue  # the line being written when the sweep was stopped
+            rows[row_key(row)] = row
+    return rows
+
+
+def sweep_to_files(
+    tasks: Sequence[Task],
+    out: str | os.PathLike[str],
+    *,
+    resume: bool = False,
+    **sweep_options: Any,
+) -> list[Path]:
+    """Run a sweep into ``out`` (.csv, with .json beside it) without losing finished rows.
+
+    Every finished row is appended and flushed to a journal (``<out>.partial.jsonl``); the
+    CSV and JSON are written atomically at the end and the journal removed. With
+    ``resume``, rows already finished by an earlier, interrupted run are kept, not redone.
+    """
+    out = Path(out)
+    done = read_finished(out) if resume else {}
+    todo = [t for t in tasks if t.key() not in done]
+    journal = journal_path(out)
+    journal.parent.mkdir(parents=True, exist_ok=True)
+    with open(journal, "a" if resume else "w") as log:
+        for row in sweep(todo, **sweep_options):
+            log.write(json.dumps(row) + "\n")
+            log.flush()
+            os.fsync(log.fileno())
+            done[row_key(row)] = row
+    rows = [done[t.key()] for t in tasks]
+    paths = write_rows(rows, out.with_suffix(""))
+    journal.unlink()
+    return paths
 
 
 def run_task(task: Task) -> dict[str, Any]:

@@ -105,13 +105,18 @@ def plot_field_surface(
 
 
 def save_figure(fig: Figure, path: str | Path, *, dpi: int = 110) -> Path:
-    """Write a figure as PNG, creating the folder, and close it."""
+    """Write a figure as PNG (atomically: a reader never sees half a file) and close it."""
+    import io
+
     import matplotlib.pyplot as plt
 
+    from hapf.maps import atomic_write
+
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=dpi, bbox_inches="tight")
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
     plt.close(fig)
+    atomic_write(path, lambda f: f.write(buffer.getvalue()))
     return path
 
 

@@ -11,6 +11,7 @@ add_executable(hapf_tests
   test_astar.cpp
   test_hybrid.cpp
   test_parallel.cpp
+  test_memory.cpp
 )
 target_link_libraries(hapf_tests PRIVATE hapf::core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(hapf_tests DISCOVERY_TIMEOUT 60)

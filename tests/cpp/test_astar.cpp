@@ -218,5 +218,21 @@ TEST(AStar, WeightedHeuristicIsBounded) {
   EXPECT_LE(weighted.cost, 2.0 * optimal.cost + 1e-12);
 }
 
+TEST(AStar, BoundedWork) {
+  const OccupancyArray occ = OccupancyArray::Zero(50, 50);
+  FieldArray u = FieldArray::Constant(50, 50, 3.0);
+  AStarParams p;
+  p.max_expansions = 5;
+  const AStarResult capped = plan_astar(occ, u, {0, 0}, {49, 49}, p);
+  EXPECT_EQ(capped.status, AStarStatus::EXPANSION_LIMIT);
+  EXPECT_EQ(capped.expansions, 5);
+  p = {};
+  p.time_limit = 1e-9;
+  EXPECT_EQ(plan_astar(occ, u, {0, 0}, {49, 49}, p).status, AStarStatus::TIME_LIMIT);
+  p = {};
+  p.max_expansions = -1;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace hapf

@@ -127,6 +127,22 @@ TEST(Fields, NoObstacleMeansNoRepulsion) {
   EXPECT_TRUE((f.total == f.attractive).all());
 }
 
+TEST(Fields, NoRepulsiveGainIsNoRepulsionEvenWhenOneOverRhoOverflows) {
+  // Regression (fuzzer): offset 2.2e-308 made 1 / rho overflow on obstacles, and 0 * inf NaN.
+  OccupancyArray occ = OccupancyArray::Zero(4, 4);
+  occ(1, 1) = 1;
+  FieldParams p;
+  p.repulsive_gain = 0.0;
+  p.attractive_gain = 0.0;
+  p.distance_offset = 2.2250738585072014e-308;
+  const Fields f = compute_fields(occ, {0, 3}, p);
+  EXPECT_FALSE(f.total.isNaN().any());
+  EXPECT_EQ(f.repulsive(1, 1), 0.0);
+  EXPECT_EQ(repulsive_potential(0.0, p), 0.0);
+  p.repulsive_gain = 1.0;  // with a gain, the overflow is an infinite barrier
+  EXPECT_EQ(repulsive_potential(0.0, p), std::numeric_limits<double>::infinity());
+}
+
 TEST(Fields, SingleRowGridHasZeroRowGradient) {
   const Fields f = compute_fields(OccupancyArray::Zero(1, 4), {0, 0}, FieldParams{});
   EXPECT_TRUE((f.gradient_row == 0.0).all());

@@ -99,3 +99,11 @@ def test_result_path_is_a_read_only_view_and_repr():
     r = hapf.plan_apf(fields, m.start, m.goal)
     assert r.path.base is r and not r.path.flags.writeable and r.path.dtype == np.float64
     assert repr(r).startswith("ApfResult(status=REACHED, iterations=")
+
+
+def test_time_limit_returns_a_status():
+    m, fields = table1(1)
+    r = hapf.plan_apf(fields, m.start, m.goal, hapf.ApfParams(time_limit=1e-9))
+    assert r.status == hapf.ApfStatus.TIME_LIMIT and r.iterations == 0
+    with pytest.raises(ValueError, match="time_limit"):
+        hapf.ApfParams(time_limit=-1.0)

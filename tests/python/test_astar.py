@@ -185,7 +185,8 @@ def test_params_repr_and_setters():
     p = hapf.AStarParams()
     assert repr(p) == (
         "AStarParams(cost_model='length_weighted', potential_weight=1.0, connectivity=8, "
-        "corner_cutting=False, heuristic_weight=1.0, record_expanded=False, compute_metrics=True)"
+        "corner_cutting=False, heuristic_weight=1.0, record_expanded=False, compute_metrics=True, "
+        "max_expansions=0, time_limit=0.0)"
     )
     p.cost_model = "trapezoid"
     assert p.cost_model == "trapezoid"
@@ -279,3 +280,23 @@ def test_attractive_bound_is_optimal_and_checked(rng):
         assert again.cost == bounded.cost
     with pytest.raises(ValueError, match="attractive_gain"):
         hapf.plan_astar(m.occupancy, total, m.start, m.goal, attractive_gain=-1.0)
+
+
+def test_bounded_work_returns_a_status_instead_of_running_on():
+    m = hapf.paper_map(1)
+    total = hapf.compute_fields(m.occupancy, m.goal).total
+    capped = hapf.plan_astar(m.occupancy, total, m.start, m.goal,
+                             hapf.AStarParams(max_expansions=10))
+    assert capped.status == hapf.AStarStatus.EXPANSION_LIMIT
+    assert capped.expansions == 10 and capped.cost == math.inf and len(capped.path) == 0
+    # A limit above what the search needs changes nothing.
+    full = hapf.plan_astar(m.occupancy, total, m.start, m.goal)
+    roomy = hapf.plan_astar(m.occupancy, total, m.start, m.goal,
+                            hapf.AStarParams(max_expansions=full.expansions))
+    assert roomy.status.name == "REACHED" and roomy.cost == full.cost
+    # One nanosecond has always passed by the first check of the clock.
+    timed = hapf.plan_astar(m.occupancy, total, m.start, m.goal, hapf.AStarParams(time_limit=1e-9))
+    assert timed.status == hapf.AStarStatus.TIME_LIMIT
+    for name, value in (("max_expansions", -1), ("time_limit", -1.0), ("time_limit", math.nan)):
+        with pytest.raises(ValueError, match=name):
+            hapf.AStarParams(**{name: value})

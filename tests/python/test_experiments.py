@@ -113,3 +113,40 @@ def test_dask_engine_needs_a_scheduler():
         list(experiments.sweep(tasks, engine="dask"))
     with pytest.raises(ValueError, match="engine"):
         list(experiments.sweep(tasks, engine="spark"))
+
+
+def test_interrupted_sweep_resumes_without_redoing_or_duplicating_rows(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "sweep.csv"
+    args = [sys.executable, "-m", "hapf", "sweep", "--maps", "maze", "narrow", "--methods",
+            "hybrid", "--param", "potential_weight=" + ",".join(str(i / 10) for i in range(30)),
+            "--workers", "1", "--quiet", "--out", str(out)]
+    journal = experiments.journal_path(out)
+    child = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        if journal.is_file() and journal.read_text().count("\n") >= 5:
+            break
+        time.sleep(0.02)
+    os.kill(child.pid, signal.SIGKILL)  # no chance to clean up
+    child.wait()
+    assert not out.exists(), "the final CSV appears only once the sweep is complete"
+    before = {experiments.row_key(r): r for r in
+              (json.loads(line) for line in journal.read_text().splitlines() if line.endswith("}"))}
+    assert 5 <= len(before) < 60
+    done = subprocess.run([*args, "--resume"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    rows = json.loads(out.with_suffix(".json").read_text())
+    keys = [experiments.row_key(r) for r in rows]
+    assert len(rows) == 60 and len(set(keys)) == 60
+    for row in rows:  # rows finished before the kill were kept, not redone
+        if experiments.row_key(row) in before:
+            assert row["time_ms"] == before[experiments.row_key(row)]["time_ms"]
+    assert not journal.exists()
+    with open(out) as f:
+        assert len(list(csv.DictReader(f))) == 60

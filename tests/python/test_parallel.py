@@ -61,3 +61,23 @@ def test_set_num_threads_rejects_negative():
 
     with pytest.raises(ValueError, match="threads"):
         hapf.set_num_threads(-1)
+
+
+def test_the_same_plans_from_many_threads_are_identical():
+    from concurrent.futures import ThreadPoolExecutor
+
+    m = hapf.paper_map(2)
+    fields = hapf.compute_fields(m.occupancy, m.goal, hapf.FieldParams.paper_table1())
+    total = hapf.compute_fields(m.occupancy, m.goal).total  # shared, read-only inputs
+
+    def plans(_):
+        hybrid = hapf.plan_hybrid(m.occupancy, m.start, m.goal)
+        apf = hapf.plan_apf(fields, m.start, m.goal)
+        astar = hapf.plan_astar(m.occupancy, total, m.start, m.goal,
+                                hapf.AStarParams(cost_model="trapezoid"))
+        return hybrid.cost, hybrid.path.tobytes(), apf.status, apf.path.tobytes(), astar.cost
+
+    want = plans(0)
+    for workers in (2, 4, 8):
+        with ThreadPoolExecutor(workers) as pool:
+            assert list(pool.map(plans, range(2 * workers))) == [want] * (2 * workers)

@@ -26,6 +26,7 @@ enum class ApfStatus {
   COLLISION,       ///< The next step would enter an obstacle cell or leave the grid.
   MAX_ITERATIONS,  ///< max_iterations steps without reaching the goal or being trapped.
   START_BLOCKED,   ///< The start cell is an obstacle.
+  TIME_LIMIT,      ///< time_limit seconds passed first.
 };
 
 /// Name of a status, as Python shows it.
@@ -42,6 +43,7 @@ struct ApfParams {
   double gradient_tolerance = 1e-9;  ///< |grad U| at or below this is a vanished gradient.
   int oscillation_window = 20;       ///< Steps over which net progress is required.
   double oscillation_radius = 2.0;   ///< Progress means leaving this radius (cells) within the window.
+  double time_limit = 0.0;           ///< Stop with TIME_LIMIT after this many seconds (0: no limit).
 
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const;

@@ -49,6 +49,8 @@ enum class AStarStatus {
   NO_PATH,        ///< The goal cannot be reached from the start.
   START_BLOCKED,  ///< The start cell is an obstacle.
   GOAL_BLOCKED,   ///< The goal cell is an obstacle.
+  EXPANSION_LIMIT,  ///< max_expansions cells were expanded without reaching the goal.
+  TIME_LIMIT,       ///< time_limit seconds passed without reaching the goal.
 };
 
 /// Name of a status, as Python shows it.
@@ -67,6 +69,8 @@ struct AStarParams {
   double heuristic_weight = 1.0;  ///< w >= 1; above 1, weighted A* (cost <= w * optimum).
   bool record_expanded = false;   ///< Return the mask of expanded cells.
   bool compute_metrics = true;    ///< Fill AStarResult::metrics (needs the distance transform).
+  std::int64_t max_expansions = 0;  ///< Stop with EXPANSION_LIMIT after this many expansions (0: no limit).
+  double time_limit = 0.0;          ///< Stop with TIME_LIMIT after this many seconds (0: no limit).
 
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const;
@@ -124,8 +128,9 @@ class AStarPlanner {
   };
   static double heuristic(const Heuristic& h, Index row, Index col, const Cell& goal);
   static const Move* kMoves();
+  enum class Outcome { REACHED, EXHAUSTED, EXPANSION_LIMIT, TIME_LIMIT };
   template <CostModel Model>
-  bool search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h, double lambda,
+  Outcome search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h, double lambda,
               std::uint32_t open_mark, AStarResult& result);
   FieldView distance();
 

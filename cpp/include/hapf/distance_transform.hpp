@@ -10,6 +10,9 @@
 
 namespace hapf {
 
+/// Bytes per cell a distance transform allocates: the float64 output and an int32 scratch.
+constexpr double kDistanceBytesPerCell = 12.0;
+
 /// Distance in cells from each cell centre to the nearest obstacle centre; 0 on obstacles, +inf everywhere without obstacles.
 FieldArray distance_transform(OccupancyView occupancy);
 
