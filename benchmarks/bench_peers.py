@@ -109,11 +109,13 @@ def bench_scale(scale: int, repeats: int) -> list[dict[str, Any]]:
     d_cv = cv2.distanceTransform(free_u8, cv2.DIST_L2, cv2.DIST_MASK_PRECISE)
     agree = (f"max |hapf - scipy| {np.abs(d - d_scipy).max():.1e}; "
              f"max |hapf - cv2| {np.abs(d - d_cv).max():.1e} (cv2 is float32)")
+    # Millisecond tasks get more samples: their medians are noisier.
+    quick = max(repeats, 41) if scale <= 2 else repeats
     record("EDT", alternate({
         "hapf": lambda: hapf.distance_transform(occ),
         "OpenCV": lambda: cv2.distanceTransform(free_u8, cv2.DIST_L2, cv2.DIST_MASK_PRECISE),
         "scipy": lambda: ndimage.distance_transform_edt(free_u8),
-    }, repeats if scale < 8 else max(3, repeats // 2)), "hapf", agree)
+    }, quick if scale < 8 else max(3, repeats // 2)), "hapf", agree)
 
     # Field assembly.
     u = hapf.potential_field(d, goal, fp)
@@ -124,7 +126,7 @@ def bench_scale(scale: int, repeats: int) -> list[dict[str, Any]]:
     record("field assembly", alternate({
         "hapf": lambda: hapf.potential_field(d, goal, fp),
         "numpy": lambda: numpy_potential(d, goal, fp),
-    }, repeats), "hapf", agree)
+    }, quick), "hapf", agree)
 
     # A* on the total field.
     lw = hapf.AStarParams(cost_model="length_weighted", corner_cutting=True, compute_metrics=False)

@@ -1,5 +1,6 @@
 #include "arrays.hpp"
 #include "hapf/fields.hpp"
+#include "hapf/memory.hpp"
 
 namespace hapf::py_bind {
 namespace {
@@ -115,10 +116,14 @@ void bind_fields(py::module_& m) {
         const BorrowedField d = borrow_field(distance, "distance");
         const Cell g = to_cell(goal, "goal");
         const FieldParams p = params ? *params : FieldParams{};
-        FieldArray out;
+        p.validate();
+        require_in_bounds(d.array.shape(0), d.array.shape(1), g, "goal");
+        require_memory(d.array.shape(0), d.array.shape(1), 8.0, "potential_field");
+        std::unique_ptr<FieldArray> out =
+            FieldRecycler::instance().take(d.array.shape(0), d.array.shape(1));
         {
           py::gil_scoped_release release;
-          out = potential_field(d.view(), g, p, attractive);
+          potential_field_into(d.view(), g, p, attractive, *out);
         }
         return to_numpy(std::move(out));
       },

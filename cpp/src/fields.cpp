@@ -60,12 +60,16 @@ void FieldParams::validate() const {
 
 double repulsive_potential(double distance, const FieldParams& params) {
   const double rho = params.rho(distance);
-  if (rho > params.influence_distance) return 0.0;
+  const double rho0 = params.influence_distance;
   if (rho == 0.0) return kInf;  // On an obstacle with offset 0: the barrier is infinite.
-  // Why: for a tiny rho, 1 / rho overflows to inf and 0 * inf would be NaN (found by the
-  // fuzzer). Without a repulsive gain there is no repulsion.
-  if (params.repulsive_gain == 0.0) return 0.0;
-  const double excess = 1.0 / rho - 1.0 / params.influence_distance;
+  // At rho = rho0 the potential is exactly 0, so rho >= rho0 needs no arithmetic.
+  // Without a repulsive gain there is no repulsion.
+  if (rho >= rho0 || params.repulsive_gain == 0.0) return 0.0;
+  // 1/rho - 1/rho0 written as (rho0 - rho) / (rho rho0): for tiny rho and rho0 the
+  // reciprocals overflow and inf - inf is NaN, while here the numerator is > 0 and an
+  // overflow or underflow gives +inf, never NaN (both cases found by the fuzzer).
+  // With rho0 = +inf (repulsion everywhere), 1/rho0 is 0.
+  const double excess = std::isinf(rho0) ? 1.0 / rho : (rho0 - rho) / (rho * rho0);
   return 0.5 * params.repulsive_gain * excess * excess;
 }
 
@@ -83,7 +87,6 @@ void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& para
   const Index cols = distance.cols();
   const double half_xi = 0.5 * params.attractive_gain;
   const double half_eta = 0.5 * params.repulsive_gain;
-  const double inv_rho0 = 1.0 / params.influence_distance;
   Row dc2(cols);
   for (Index c = 0; c < cols; ++c) {
     const double dc = static_cast<double>(c - goal.col);
@@ -94,11 +97,13 @@ void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& para
     const double dr = static_cast<double>(r - goal.row);
     const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride(), cols);
     const Row rho = d / params.distance_scale + params.distance_offset;
+    // The same cases and arithmetic as repulsive_potential, a row at a time.
+    const double rho0 = params.influence_distance;
     if (half_eta == 0.0) {
-      rep = (rho == 0.0).select(kInf, Row::Zero(cols));  // as in repulsive_potential
+      rep = (rho == 0.0).select(kInf, Row::Zero(cols));
     } else {
-      rep = (rho == 0.0).select(kInf, (rho <= params.influence_distance)
-                                          .select(half_eta * (rho.inverse() - inv_rho0).square(), 0.0));
+      const Row excess = std::isinf(rho0) ? Row(rho.inverse()) : Row((rho0 - rho) / (rho * rho0));
+      rep = (rho == 0.0).select(kInf, (rho < rho0).select(half_eta * excess.square(), 0.0));
     }
     const Index at = r * cols;
     Eigen::Map<Row> out(total + at, cols);
@@ -117,18 +122,28 @@ constexpr Index kGrainCells = 1 << 15;
 
 }  // namespace
 
-FieldArray potential_field(FieldView distance, const Cell& goal, const FieldParams& params,
-                           bool attractive) {
+void potential_field_into(FieldView distance, const Cell& goal, const FieldParams& params,
+                          bool attractive, Eigen::Ref<FieldArray> out) {
   params.validate();
   require_non_empty(distance.rows(), distance.cols(), "distance");
   require_in_bounds(distance.rows(), distance.cols(), goal, "goal");
-  require_memory(distance.rows(), distance.cols(), 8.0, "potential_field");
-  FieldArray out(distance.rows(), distance.cols());
+  if (out.rows() != distance.rows() || out.cols() != distance.cols() ||
+      out.outerStride() != out.cols()) {
+    throw std::invalid_argument("potential_field: output shape differs from distance shape");
+  }
   parallel_for(distance.rows(), std::max<Index>(1, kGrainCells / distance.cols()),
                [&](Index r0, Index r1) {
                  assemble_rows(distance, goal, params, r0, r1, nullptr, nullptr, out.data(),
                                attractive);
                });
+}
+
+FieldArray potential_field(FieldView distance, const Cell& goal, const FieldParams& params,
+                           bool attractive) {
+  require_non_empty(distance.rows(), distance.cols(), "distance");
+  require_memory(distance.rows(), distance.cols(), 8.0, "potential_field");
+  FieldArray out(distance.rows(), distance.cols());
+  potential_field_into(distance, goal, params, attractive, out);
   return out;
 }
 

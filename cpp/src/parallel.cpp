@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -45,29 +46,30 @@ class Pool {
     std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
     if (!busy.owns_lock()) return false;
     ensure_workers(threads - 1);
-    const Index chunk = (n + threads - 1) / threads;
     std::vector<std::exception_ptr> errors(static_cast<size_t>(threads));
+    // Publish the task, then the round (release): a worker that sees the round sees the task.
+    body_ = &body;
+    errors_ = &errors;
+    n_ = n;
+    chunk_ = (n + threads - 1) / threads;
+    active_ = threads - 1;
+    // Every worker checks in, an idle one at once: the next round cannot overlap this one.
+    pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
     {
-      std::lock_guard<std::mutex> lock(mutex_);
-      body_ = &body;
-      errors_ = &errors;
-      n_ = n;
-      chunk_ = chunk;
-      active_ = threads - 1;
-      pending_ = threads - 1;
-      ++round_;
+      std::lock_guard<std::mutex> lock(mutex_);  // no lost wake-up for a worker about to sleep
+      round_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     try {
-      body(0, std::min(n, chunk));
+      body(0, std::min(n, chunk_));
     } catch (...) {
       errors[0] = std::current_exception();
     }
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      done_.wait(lock, [this] { return pending_ == 0; });
-      body_ = nullptr;
+    // The workers finish within microseconds of this thread: spin, then yield.
+    for (int spins = 0; pending_.load(std::memory_order_acquire) != 0; ++spins) {
+      if (spins > 4096) std::this_thread::yield();
     }
+    body_ = nullptr;
     for (auto& e : errors) {
       if (e) std::rethrow_exception(e);
     }
@@ -88,50 +90,54 @@ class Pool {
   void ensure_workers(int count) {
     while (static_cast<int>(workers_.size()) < count) {
       const int id = static_cast<int>(workers_.size()) + 1;
-      workers_.emplace_back([this, id] { work(id); });
+      // The current round is read here, before it is published: read in the new thread,
+      // it could already be the next one, which the worker would then skip.
+      const unsigned long seen = round_.load(std::memory_order_acquire);
+      workers_.emplace_back([this, id, seen] { work(id, seen); });
       workers_.back().detach();
     }
   }
 
-  void work(int id) {
-    unsigned long seen = 0;
+  // Why spin before sleeping: a distance transform is two rounds back to back, and
+  // waking a sleeping thread (a futex, on a VM an interprocessor interrupt) costs about
+  // as much as a round on a small grid. A worker polls for the next round for ~200 us.
+  void work(int id, unsigned long seen) {
     for (;;) {
-      const std::function<void(Index, Index)>* body;
-      Index begin, end;
-      std::vector<std::exception_ptr>* errors;
-      {
+      const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+      while (round_.load(std::memory_order_acquire) == seen &&
+             std::chrono::steady_clock::now() < spin_until) {
+      }
+      if (round_.load(std::memory_order_acquire) == seen) {
         std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [&] { return round_ != seen && id <= active_; });
-        seen = round_;
-        body = body_;
-        errors = errors_;
-        begin = std::min(n_, id * chunk_);
-        end = std::min(n_, begin + chunk_);
+        wake_.wait(lock, [&] { return round_.load(std::memory_order_acquire) != seen; });
       }
+      seen = round_.load(std::memory_order_acquire);
+      if (id > active_) {  // not needed this round
+        pending_.fetch_sub(1, std::memory_order_acq_rel);
+        continue;
+      }
+      const Index begin = std::min(n_, id * chunk_);
+      const Index end = std::min(n_, begin + chunk_);
       try {
-        if (begin < end) (*body)(begin, end);
+        if (begin < end) (*body_)(begin, end);
       } catch (...) {
-        (*errors)[static_cast<size_t>(id)] = std::current_exception();
+        (*errors_)[static_cast<size_t>(id)] = std::current_exception();
       }
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (--pending_ == 0) done_.notify_one();
-      }
+      pending_.fetch_sub(1, std::memory_order_acq_rel);
     }
   }
 
   std::mutex busy_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::condition_variable done_;
   std::vector<std::thread> workers_;
   const std::function<void(Index, Index)>* body_ = nullptr;
   std::vector<std::exception_ptr>* errors_ = nullptr;
   Index n_ = 0;
   Index chunk_ = 0;
   int active_ = 0;
-  int pending_ = 0;
-  unsigned long round_ = 0;
+  std::atomic<int> pending_{0};
+  std::atomic<unsigned long> round_{0};
 };
 
 }  // namespace

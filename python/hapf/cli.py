@@ -235,6 +235,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="any other parameter, e.g. repulsive_gain=500")
     p.add_argument("--plot", type=Path, metavar="FILE", help="draw the path into a PNG")
     p.add_argument("--json", action="store_true", help="print the result row as JSON")
+    p.add_argument("--memory-limit", dest="memory_limit", type=int, metavar="BYTES",
+                   help="refuse a plan needing more memory (default: what is available)")
     p.set_defaults(run=_plan)
 
     p = sub.add_parser("fields", help="plot a map's potential fields", epilog=EXAMPLES["fields"],
@@ -281,13 +283,17 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; a user error prints one line and returns 2."""
     args = build_parser().parse_args(argv)
+    if getattr(args, "memory_limit", None):
+        import hapf_cpp
+
+        hapf_cpp.set_memory_limit(args.memory_limit)
     try:
         return int(args.run(args))
     except ModuleNotFoundError as error:
         print(f"hapf {args.command}: error: {error.name} is not installed "
               "(pip install 'hapf[plot]' for figures)", file=sys.stderr)
         return 2
-    except (UserError, ValueError, IndexError, TypeError, OSError) as error:
+    except (UserError, ValueError, IndexError, TypeError, MemoryError, OSError) as error:
         message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
         print(f"hapf {args.command}: error: {message}", file=sys.stderr)
         return 2

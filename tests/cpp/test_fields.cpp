@@ -141,6 +141,12 @@ TEST(Fields, NoRepulsiveGainIsNoRepulsionEvenWhenOneOverRhoOverflows) {
   EXPECT_EQ(repulsive_potential(0.0, p), 0.0);
   p.repulsive_gain = 1.0;  // with a gain, the overflow is an infinite barrier
   EXPECT_EQ(repulsive_potential(0.0, p), std::numeric_limits<double>::infinity());
+  // Regression (fuzzer): rho = rho0 = 2.2e-311 made both reciprocals inf, and inf - inf NaN.
+  p.influence_distance = 2.225073858507e-311;
+  p.distance_offset = 2.225073858507e-311;
+  p.repulsive_gain = 1000.0;
+  EXPECT_EQ(repulsive_potential(0.0, p), 0.0);  // rho = rho0: exactly 0
+  EXPECT_FALSE(compute_fields(occ, {0, 3}, p).total.isNaN().any());
 }
 
 TEST(Fields, SingleRowGridHasZeroRowGradient) {

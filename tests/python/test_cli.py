@@ -74,6 +74,7 @@ def test_fields_and_scenarios(repo, tmp_path, capsys):
         ["plan", "map1", "--param", "repulsive_gain=-3"],
         ["plan", "map1", "--param", "colour=red"],
         ["scenarios", "missing.scen"],
+        ["plan", "map1", "--memory-limit", "1000"],
         ["sweep", "--maps", "map1", "--param", "potential_weight"],
         ["no-such-command"],
     ],

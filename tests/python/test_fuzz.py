@@ -3,7 +3,7 @@ input. Each may return a valid result or raise ValueError, TypeError, IndexError
 MemoryError naming the problem; nothing else (no crash, no other exception, no hang).
 
 The runs are seeded (derandomize) so that CI is repeatable; HAPF_FUZZ_EXAMPLES scales
-how many inputs each property tries (default 2000, about 30 s in all on 2 cores).
+how many inputs each property tries (default 2500, about 30 s in all on 2 cores).
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from hypothesis.extra import numpy as hnp
 import hapf
 from hapf import maps, movingai
 
-EXAMPLES = int(os.environ.get("HAPF_FUZZ_EXAMPLES", "2000"))
+EXAMPLES = int(os.environ.get("HAPF_FUZZ_EXAMPLES", "2500"))
 FUZZ = settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,
                 suppress_health_check=list(HealthCheck))
 ALLOWED = (ValueError, TypeError, IndexError, MemoryError)
@@ -220,6 +220,8 @@ def test_planners_on_any_input(grid, potential, start, goal, model, weight, conn
 @FUZZ
 @example(values={"distance_offset": 2.2250738585072014e-308, "attractive_gain": 0.0,
                  "repulsive_gain": 0.0})  # found by this test: 1 / rho overflowed, 0 * inf = NaN
+@example(values={"influence_distance": 2.225073858507e-311, "attractive_gain": 0.0,
+                 "distance_offset": 2.225073858507e-311})  # found too: inf - inf = NaN
 @given(values=st.dictionaries(
     st.sampled_from(["attractive_gain", "repulsive_gain", "influence_distance",
                      "distance_scale", "distance_offset"]), PARAM_FLOATS, max_size=5))

@@ -58,6 +58,10 @@ Fields fields_from_distance(FieldArray distance, const Cell& goal, const FieldPa
 FieldArray potential_field(FieldView distance, const Cell& goal, const FieldParams& params,
                            bool attractive = true);
 
+/// The same field written into `out`, which must have the distance's shape.
+void potential_field_into(FieldView distance, const Cell& goal, const FieldParams& params,
+                          bool attractive, Eigen::Ref<FieldArray> out);
+
 /// Gradient of `field` along rows and columns: central differences inside, one-sided at the border, 0 along an axis of length 1.
 void gradient(FieldView field, Eigen::Ref<FieldArray> d_row, Eigen::Ref<FieldArray> d_col);
 
