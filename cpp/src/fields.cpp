@@ -92,23 +92,26 @@ void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& para
     const double dc = static_cast<double>(c - goal.col);
     dc2(c) = dc * dc;
   }
-  Row rep(cols);
+  // Row buffers allocated once per call, not per row.
+  Row rep(cols), rho(cols), att(cols);
+  const double rho0 = params.influence_distance;
   for (Index r = r0; r < r1; ++r) {
     const double dr = static_cast<double>(r - goal.row);
     const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride(), cols);
-    const Row rho = d / params.distance_scale + params.distance_offset;
+    rho = d / params.distance_scale + params.distance_offset;
     // The same cases and arithmetic as repulsive_potential, a row at a time.
-    const double rho0 = params.influence_distance;
     if (half_eta == 0.0) {
       rep = (rho == 0.0).select(kInf, Row::Zero(cols));
+    } else if (std::isinf(rho0)) {
+      rep = (rho == 0.0).select(kInf, half_eta * rho.inverse().square());
     } else {
-      const Row excess = std::isinf(rho0) ? Row(rho.inverse()) : Row((rho0 - rho) / (rho * rho0));
-      rep = (rho == 0.0).select(kInf, (rho < rho0).select(half_eta * excess.square(), 0.0));
+      rep = (rho == 0.0).select(
+          kInf, (rho < rho0).select(half_eta * ((rho0 - rho) / (rho * rho0)).square(), 0.0));
     }
     const Index at = r * cols;
     Eigen::Map<Row> out(total + at, cols);
     if (attractive || with_attractive) {
-      const Row att = half_xi * (dc2 + dr * dr);
+      att = half_xi * (dc2 + dr * dr);
       if (attractive) Eigen::Map<Row>(attractive + at, cols) = att;
       out = with_attractive ? Row(att + rep) : rep;
     } else {
