@@ -203,11 +203,6 @@ inline py::array to_numpy(std::unique_ptr<FieldArray> field) {
   return py::array_t<double>({owned->rows(), owned->cols()}, owned->data(), release);
 }
 
-/// Hands a field to numpy without a copy (moving it into a new buffer object).
-inline py::array to_numpy(FieldArray&& field) {
-  return to_numpy(std::make_unique<FieldArray>(std::move(field)));
-}
-
 /// Reads a (row, col) pair of integers, raising TypeError naming `name` otherwise.
 inline Cell to_cell(const py::handle& obj, const char* name) {
   const auto fail = [name]() {

@@ -61,12 +61,6 @@ def _param(text: str) -> tuple[str, list[Any]]:
     return name.strip(), [_value(v.strip()) for v in values.split(",")]
 
 
-def _load(spec: str) -> tuple[Any, tuple[int, int] | None, tuple[int, int] | None]:
-    from hapf import experiments
-
-    return experiments.resolve_map(spec)
-
-
 def _plan_params(args: argparse.Namespace) -> dict[str, Any]:
     params: dict[str, Any] = {}
     for key in ("cost_model", "potential_weight", "potential", "connectivity", "heuristic_weight",
@@ -96,7 +90,7 @@ def _reproduce(args: argparse.Namespace) -> int:
 def _plan(args: argparse.Namespace) -> int:
     from hapf import experiments
 
-    grid, start, goal = _load(args.map)
+    grid, start, goal = experiments.resolve_map(args.map)
     start = args.start or start
     goal = args.goal or goal
     if start is None or goal is None:
@@ -133,9 +127,9 @@ def _fields(args: argparse.Namespace) -> int:
     import matplotlib.pyplot as plt
 
     import hapf_cpp
-    from hapf import plotting
+    from hapf import experiments, plotting
 
-    grid, _, goal = _load(args.map)
+    grid, _, goal = experiments.resolve_map(args.map)
     goal = args.goal or goal
     if goal is None:
         raise UserError(f"{args.map}: give --goal (no scenario beside the map)")

@@ -74,6 +74,11 @@ def _check_params(params: dict[str, Any]) -> None:
         )
 
 
+def yardstick(occupancy: np.ndarray, goal: Cell) -> hapf_cpp.Fields:
+    """The fields every row's metrics are measured on: Table 2 for the map and goal."""
+    return hapf_cpp.compute_fields(occupancy, goal, hapf_cpp.FieldParams.paper_table2())
+
+
 def variant_name(method: str, params: dict[str, Any]) -> str:
     """A short label: 'apf', 'astar (lambda 0)' or 'hybrid <cost_model>/<potential>'."""
     if method == "apf":
@@ -118,7 +123,7 @@ def run(
                                       potential=params.get("potential", "total"))
     elapsed = time.perf_counter() - t0
     if reference is None:
-        reference = hapf_cpp.compute_fields(occupancy, goal, hapf_cpp.FieldParams.paper_table2())
+        reference = yardstick(occupancy, goal)
     reached = result.status.name == "REACHED"
     # Measures of a path that did not reach the goal would compare unlike with like: absent.
     metrics = None
@@ -168,8 +173,7 @@ def paper_rows() -> list[Outcome]:
     outcomes = []
     for number in (1, 2):
         paper = hapf_cpp.paper_map(number)
-        reference = hapf_cpp.compute_fields(paper.occupancy, paper.goal,
-                                            hapf_cpp.FieldParams.paper_table2())
+        reference = yardstick(paper.occupancy, paper.goal)
         for method, params in PAPER_RUNS:
             outcomes.append(run(paper.grid, paper.start, paper.goal, method, params,
                                 map_name=f"map{number}", reference=reference))
@@ -450,7 +454,7 @@ def run_task(task: Task) -> dict[str, Any]:
 @lru_cache(maxsize=64)
 def _reference(spec: str, goal: Cell) -> hapf_cpp.Fields:
     g, _, _ = resolve_map(spec)
-    return hapf_cpp.compute_fields(g.occupancy, goal, hapf_cpp.FieldParams.paper_table2())
+    return yardstick(g.occupancy, goal)
 
 
 #: Where a sweep's runs execute.
