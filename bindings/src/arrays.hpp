@@ -2,6 +2,7 @@
 #pragma once
 
 #include "hapf/grid.hpp"
+#include "hapf/memory.hpp"
 #include "hapf/path_metrics.hpp"
 
 #include <pybind11/numpy.h>
@@ -175,7 +176,7 @@ class FieldRecycler {
         }
       }
     }
-    return std::make_unique<FieldArray>(rows, cols);
+    return std::make_unique<FieldArray>(dense_field(rows, cols));
   }
   /// Keeps `buffer` for reuse if there is room, else frees it.
   void give(FieldArray* buffer) {

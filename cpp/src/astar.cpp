@@ -2,6 +2,7 @@
 
 #include "hapf/distance_transform.hpp"
 #include "hapf/memory.hpp"
+#include "hapf/open_list.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -10,30 +11,14 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 namespace hapf {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSqrt2 = 1.41421356237309504880;
-
-// Open-list entry, 16 bytes. Ties on f go to the larger g (closer to the goal, fewer
-// expansions on open ground), then to the smaller cell index, so that results are
-// deterministic. g is kept in single precision for the tie-break only. An entry that a
-// cheaper one superseded needs no g to be recognised: the cheaper entry of the same
-// cell has the same h, hence a smaller f, pops first and closes the cell.
-struct OpenEntry {
-  double f;
-  float g;
-  std::uint32_t cell;
-};
-struct OpenOrder {
-  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.cell > b.cell;
-  }
-};
 
 constexpr int kMoveCount = 8;
 
@@ -173,7 +158,7 @@ const AStarPlanner::Move* AStarPlanner::kMoves() {
   return moves;
 }
 
-template <CostModel Model>
+template <CostModel Model, typename OpenListType>
 AStarPlanner::Outcome AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h,
                           double lambda, std::uint32_t open_mark, AStarResult& result) {
   const std::uint32_t closed_mark = open_mark + 1;
@@ -182,16 +167,21 @@ AStarPlanner::Outcome AStarPlanner::search(Index start_id, Index goal_id, const 
   const bool corner_cutting = params_.corner_cutting;
   const std::uint8_t* occ = occupancy_.data();
   const double* pot = potential_.data();
-  std::vector<OpenEntry> heap;
-  heap.reserve(1024);
-  const OpenOrder order;
+  // The state in locals: stores through them cannot change them, so the compiler keeps
+  // them in registers instead of reloading the members after every store.
+  double* g_at = g_.get();
+  std::uint8_t* from_at = from_.get();
+  std::uint32_t* stamp_at = stamp_.get();
+  const Index rows = rows_;
+  const Index cols = cols_;
+  OpenListType open;
+  open.reserve(1024);
   const auto push = [&](double f, double g, Index cell) {
-    heap.push_back({f, static_cast<float>(g), static_cast<std::uint32_t>(cell)});
-    std::push_heap(heap.begin(), heap.end(), order);
+    open.push(open_entry(f, g, static_cast<std::uint32_t>(cell)));
   };
-  g_[start_id] = 0.0;
-  stamp_[start_id] = open_mark;
-  push(heuristic(h, start_id / cols_, start_id % cols_, goal), 0.0, start_id);
+  g_at[start_id] = 0.0;
+  stamp_at[start_id] = open_mark;
+  push(heuristic(h, start_id / cols, start_id % cols, goal), 0.0, start_id);
   const std::int64_t max_expansions = params_.max_expansions;
   const bool timed = params_.time_limit > 0.0;
   const auto deadline = std::chrono::steady_clock::now() +
@@ -199,15 +189,16 @@ AStarPlanner::Outcome AStarPlanner::search(Index start_id, Index goal_id, const 
                             std::chrono::duration<double>(timed ? params_.time_limit : 0.0));
 
   // Algorithm 2, lines 6-15.
-  while (!heap.empty()) {
+  while (!open.empty()) {
     // Step 1: pop the open cell with the lowest f.
-    std::pop_heap(heap.begin(), heap.end(), order);
-    const Index cur = heap.back().cell;
-    heap.pop_back();
-    if (stamp_[cur] == closed_mark) continue;  // superseded (see OpenEntry)
+    const std::uint32_t cur32 = open.pop().cell();
+    const Index cur = cur32;
+    // A closed cell's entry was superseded: the cheaper entry of the same cell has the
+    // same h, hence a smaller f, popped first and closed it. So entries need no g.
+    if (stamp_at[cur] == closed_mark) continue;
     // Step 2: the goal popped is optimal (consistent heuristic).
     if (cur == goal_id) {
-      stamp_[cur] = closed_mark;
+      stamp_at[cur] = closed_mark;
       ++result.expansions;
       return Outcome::REACHED;
     }
@@ -217,27 +208,29 @@ AStarPlanner::Outcome AStarPlanner::search(Index start_id, Index goal_id, const 
     if (timed && (result.expansions & 1023) == 0 && std::chrono::steady_clock::now() > deadline) {
       return Outcome::TIME_LIMIT;
     }
-    stamp_[cur] = closed_mark;
+    stamp_at[cur] = closed_mark;
     ++result.expansions;
     // Step 3: relax every allowed neighbour with the model's edge cost.
-    const Index r = cur / cols_;
-    const Index c = cur % cols_;
+    // A 32-bit division: the cell index fits (checked at construction), and it is
+    // several times cheaper than a 64-bit one.
+    const Index r = cur32 / static_cast<std::uint32_t>(cols);
+    const Index c = cur - r * cols;
     // Only border cells need bounds checks on their neighbours.
-    const bool inner = r > 0 && c > 0 && r + 1 < rows_ && c + 1 < cols_;
+    const bool inner = r > 0 && c > 0 && r + 1 < rows && c + 1 < cols;
     const double u_here = pot[cur];
-    const double g_here = g_[cur];
+    const double g_here = g_at[cur];
     for (int k = 0; k < move_count; ++k) {
       const Move& m = moves[k];
       const Index nr = r + m.dr;
       const Index nc = c + m.dc;
-      if (!inner && (nr < 0 || nr >= rows_ || nc < 0 || nc >= cols_)) continue;
-      const Index next = cur + m.dr * cols_ + m.dc;
+      if (!inner && (nr < 0 || nr >= rows || nc < 0 || nc >= cols)) continue;
+      const Index next = cur + m.dr * cols + m.dc;
       if (occ[next] != 0) continue;
       // No corner cutting (the MovingAI rule): both cells the diagonal passes must be free.
-      if (k >= 4 && !corner_cutting && (occ[cur + m.dr * cols_] != 0 || occ[cur + m.dc] != 0)) {
+      if (k >= 4 && !corner_cutting && (occ[cur + m.dr * cols] != 0 || occ[cur + m.dc] != 0)) {
         continue;
       }
-      const std::uint32_t mark = stamp_[next];
+      const std::uint32_t mark = stamp_at[next];
       if (mark == closed_mark) continue;
       const double u_next = pot[next];
       double step_cost;
@@ -249,10 +242,10 @@ AStarPlanner::Outcome AStarPlanner::search(Index start_id, Index goal_id, const 
         step_cost = m.length * (1.0 + lambda * 0.5 * (u_here + u_next));
       }
       const double tentative = g_here + step_cost;
-      if (mark != open_mark || tentative < g_[next]) {
-        stamp_[next] = open_mark;
-        g_[next] = tentative;
-        from_[next] = static_cast<std::uint8_t>(k);
+      if (mark != open_mark || tentative < g_at[next]) {
+        stamp_at[next] = open_mark;
+        g_at[next] = tentative;
+        from_at[next] = static_cast<std::uint8_t>(k);
         push(tentative + heuristic(h, nr, nc, goal), tentative, next);
       }
     }
@@ -293,17 +286,25 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attra
   const Index start_id = start.row * cols_ + start.col;
   const Index goal_id = goal.row * cols_ + goal.col;
 
+  // The radix heap needs f never to decrease along the search: true of every
+  // heuristic here at weight 1 (consistent), not of a weighted one.
+  const auto run = [&](auto model_tag) {
+    constexpr CostModel kModel = decltype(model_tag)::value;
+    if (h.weight == 1.0) {
+      return search<kModel, RadixHeap>(start_id, goal_id, goal, h, lambda, open_mark, result);
+    }
+    return search<kModel, FourAryHeap>(start_id, goal_id, goal, h, lambda, open_mark, result);
+  };
   Outcome outcome = Outcome::EXHAUSTED;
   switch (model) {
     case CostModel::ADDITIVE:
-      outcome = search<CostModel::ADDITIVE>(start_id, goal_id, goal, h, lambda, open_mark, result);
+      outcome = run(std::integral_constant<CostModel, CostModel::ADDITIVE>{});
       break;
     case CostModel::LENGTH_WEIGHTED:
-      outcome =
-          search<CostModel::LENGTH_WEIGHTED>(start_id, goal_id, goal, h, lambda, open_mark, result);
+      outcome = run(std::integral_constant<CostModel, CostModel::LENGTH_WEIGHTED>{});
       break;
     case CostModel::TRAPEZOID:
-      outcome = search<CostModel::TRAPEZOID>(start_id, goal_id, goal, h, lambda, open_mark, result);
+      outcome = run(std::integral_constant<CostModel, CostModel::TRAPEZOID>{});
       break;
   }
 

@@ -16,29 +16,38 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// "No obstacle in this column": larger than any distance, and +1 cannot overflow.
-constexpr std::int32_t kNone = std::int32_t{1} << 30;
+// The column distances of step 1 are stored as int16 when the map has fewer than
+// 16384 rows, else as int32. Why: the column pass is bound by memory traffic, and int16
+// halves it; on the paper's 400 x 600 map it made the pass on two threads 30% faster.
+// kNone<T> means "no obstacle in this column": larger than any distance, and +1 cannot
+// overflow T.
+template <typename T>
+constexpr T kNone = T{1} << (8 * sizeof(T) - 2);
+constexpr Index kInt16Rows = kNone<std::int16_t>;
 
 // Step 1: distance in cells to the nearest obstacle in the same column, for the
-// columns [c0, c1), as int32. Scanned row by row (down, then up) rather than column by
-// column so that every inner loop runs over contiguous memory and vectorises; int32
-// halves the memory traffic of doubles.
-void column_pass(OccupancyView occupancy, std::int32_t* g, Index c0, Index c1) {
+// columns [c0, c1). Scanned row by row (down, then up) rather than column by column so
+// that every inner loop runs over contiguous memory and vectorises.
+template <typename T>
+void column_pass(OccupancyView occupancy, T* g, Index c0, Index c1) {
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
   const std::uint8_t* occ = occupancy.data();
   const Index stride = occupancy.outerStride();
-  for (Index c = c0; c < c1; ++c) g[c] = occ[c] ? 0 : kNone;
+  constexpr T none = kNone<T>;
+  for (Index c = c0; c < c1; ++c) g[c] = occ[c] ? T{0} : none;
   for (Index r = 1; r < rows; ++r) {
     const std::uint8_t* o = occ + r * stride;
-    const std::int32_t* above = g + (r - 1) * cols;
-    std::int32_t* here = g + r * cols;
-    for (Index c = c0; c < c1; ++c) here[c] = o[c] ? 0 : std::min(above[c] + 1, kNone);
+    const T* above = g + (r - 1) * cols;
+    T* here = g + r * cols;
+    for (Index c = c0; c < c1; ++c) {
+      here[c] = o[c] ? T{0} : std::min(static_cast<T>(above[c] + 1), none);
+    }
   }
   for (Index r = rows - 2; r >= 0; --r) {
-    const std::int32_t* below = g + (r + 1) * cols;
-    std::int32_t* here = g + r * cols;
-    for (Index c = c0; c < c1; ++c) here[c] = std::min(here[c], below[c] + 1);
+    const T* below = g + (r + 1) * cols;
+    T* here = g + r * cols;
+    for (Index c = c0; c < c1; ++c) here[c] = std::min(here[c], static_cast<T>(below[c] + 1));
   }
 }
 
@@ -48,14 +57,15 @@ class RowEnvelope {
  public:
   explicit RowEnvelope(Index n) : v_(n), f_(n), a_(n), z_(n + 1) {}
 
-  // `g` holds n column distances (kNone: none); `row` receives the distances. The
+  // `g` holds n column distances (kNone<T>: none); `row` receives the distances. The
   // envelope stores, per parabola k, its root v_[k], its f_[k] = g^2 and its offset
   // a_[k] = f + v^2: nothing is written per column before the read-out.
-  void transform(const std::int32_t* g, double* row, Index n) {
+  template <typename T>
+  void transform(const T* g, double* row, Index n) {
     // Step 2a: build the envelope. z_[k] is where parabola k starts to be lowest.
     Index k = -1;
     for (Index q = 0; q < n; ++q) {
-      if (g[q] == kNone) continue;  // A column without obstacles roots no parabola.
+      if (g[q] == kNone<T>) continue;  // A column without obstacles roots no parabola.
       const double qd = static_cast<double>(q);
       const double fq = static_cast<double>(g[q]) * static_cast<double>(g[q]);
       const double aq = fq + qd * qd;
@@ -107,14 +117,43 @@ class RowEnvelope {
 
 // The column distances of step 1, kept per calling thread and reused: a fresh buffer of
 // a few MB costs a page fault per 4 KiB, as much as the pass itself on a small map. It
-// holds 4 bytes per cell of the largest map this thread transformed.
-std::int32_t* scratch(size_t cells) {
-  thread_local std::vector<std::int32_t> buffer;
-  if (buffer.size() < cells) {
-    buffer = std::vector<std::int32_t>();  // release first: never hold two
-    buffer.resize(cells);
+// holds 2 or 4 bytes per cell of the largest map this thread transformed.
+class Scratch {
+ public:
+  template <typename T>
+  T* get(size_t cells) {
+    const size_t words = (cells * sizeof(T) + sizeof(std::int32_t) - 1) / sizeof(std::int32_t);
+    if (words_ < words) {
+      buffer_.reset();  // release first: never hold two
+      words_ = 0;
+      buffer_.reset(new std::int32_t[words]);  // left uninitialised: advised before first touch
+      words_ = words;
+      advise_huge_pages(buffer_.get(), words * sizeof(std::int32_t));
+    }
+    // The int32 array's storage reused for T: T is int16 or int32, suitably aligned.
+    return reinterpret_cast<T*>(buffer_.get());
   }
-  return buffer.data();
+
+ private:
+  std::unique_ptr<std::int32_t[]> buffer_;
+  size_t words_ = 0;
+};
+
+template <typename T>
+void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out) {
+  const Index rows = occupancy.rows();
+  const Index cols = occupancy.cols();
+  thread_local Scratch scratch;
+  T* g = scratch.get<T>(static_cast<size_t>(rows * cols));
+  // Columns are independent in step 1 and rows in step 2: each splits across threads.
+  // The grain keeps a thread's share at 32k cells or more.
+  parallel_for(cols, std::max<Index>(1, (1 << 15) / rows),
+               [&](Index c0, Index c1) { column_pass(occupancy, g, c0, c1); });
+  parallel_for(rows, std::max<Index>(1, (1 << 15) / cols), [&](Index r0, Index r1) {
+    RowEnvelope envelope(cols);
+    // A row of a row-major array is contiguous, whatever the outer stride.
+    for (Index r = r0; r < r1; ++r) envelope.transform(g + r * cols, &out(r, 0), cols);
+  });
 }
 
 }  // namespace
@@ -125,24 +164,17 @@ void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out
     throw std::invalid_argument("distance_transform: output shape differs from occupancy shape");
   }
   require_memory(occupancy.rows(), occupancy.cols(), 4.0, "distance_transform (scratch)");
-  const Index rows = occupancy.rows();
-  const Index cols = occupancy.cols();
-  // Columns are independent in step 1 and rows in step 2: each splits across threads.
-  // The grain keeps a thread's share at 64k cells or more.
-  std::int32_t* g = scratch(static_cast<size_t>(rows * cols));
-  parallel_for(cols, std::max<Index>(1, (1 << 15) / rows),
-               [&](Index c0, Index c1) { column_pass(occupancy, g, c0, c1); });
-  parallel_for(rows, std::max<Index>(1, (1 << 15) / cols), [&](Index r0, Index r1) {
-    RowEnvelope envelope(cols);
-    // A row of a row-major array is contiguous, whatever the outer stride.
-    for (Index r = r0; r < r1; ++r) envelope.transform(g + r * cols, &out(r, 0), cols);
-  });
+  if (occupancy.rows() < kInt16Rows) {
+    transform<std::int16_t>(occupancy, out);
+  } else {
+    transform<std::int32_t>(occupancy, out);
+  }
 }
 
 FieldArray distance_transform(OccupancyView occupancy) {
   require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
   require_memory(occupancy.rows(), occupancy.cols(), kDistanceBytesPerCell, "distance_transform");
-  FieldArray out(occupancy.rows(), occupancy.cols());
+  FieldArray out = dense_field(occupancy.rows(), occupancy.cols());
   distance_transform_into(occupancy, out);
   return out;
 }

@@ -145,7 +145,7 @@ FieldArray potential_field(FieldView distance, const Cell& goal, const FieldPara
                            bool attractive) {
   require_non_empty(distance.rows(), distance.cols(), "distance");
   require_memory(distance.rows(), distance.cols(), 8.0, "potential_field");
-  FieldArray out(distance.rows(), distance.cols());
+  FieldArray out = dense_field(distance.rows(), distance.cols());
   potential_field_into(distance, goal, params, attractive, out);
   return out;
 }
@@ -193,11 +193,9 @@ Fields fields_from_distance(FieldArray distance, const Cell& goal, const FieldPa
   Fields f;
   f.goal = goal;
   f.params = params;
-  f.attractive.resize(rows, cols);
-  f.repulsive.resize(rows, cols);
-  f.total.resize(rows, cols);
-  f.gradient_row.resize(rows, cols);
-  f.gradient_col.resize(rows, cols);
+  for (FieldArray* a : {&f.attractive, &f.repulsive, &f.total, &f.gradient_row, &f.gradient_col}) {
+    *a = dense_field(rows, cols);
+  }
   parallel_for(rows, std::max<Index>(1, kGrainCells / cols), [&](Index r0, Index r1) {
     assemble_rows(distance, goal, params, r0, r1, f.attractive.data(), f.repulsive.data(),
                   f.total.data(), true);

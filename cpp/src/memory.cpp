@@ -1,11 +1,16 @@
 #include "hapf/memory.hpp"
 
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <unistd.h>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace hapf {
 namespace {
@@ -36,6 +41,40 @@ std::string megabytes(double bytes) {
 }
 
 }  // namespace
+
+// Why huge pages: glibc serves a block above its largest mmap threshold (32 MiB) with a
+// fresh mapping every time, and a fresh mapping costs a page fault per 4 KiB: a field of
+// a 3200 x 4800 map is 123 MB, 30 000 faults, and hapf_bench's end-to-end plan there
+// spent 37% of its CPU time in the kernel. With transparent huge pages in "madvise" mode
+// (Debian's and Ubuntu's default) only this hint gets 2 MiB pages. The cost: the kernel
+// may first compact memory to find them. Measured on the x8 hybrid from Python: 104 to
+// 117 ms per plan with the hint against 130 to 137 ms without, but a fresh process's
+// first plan took 117 to 439 ms against 160 to 171 ms. Why only blocks above 32 MiB:
+// glibc recycles a smaller one from its heap, without faults once warm, and advising
+// those made repeated plans at 1600 x 2400 slower (median 59 ms against 40 ms). And
+// only arrays that are filled completely: for a sparse one (the A* state) a huge page
+// would commit memory never used.
+void advise_huge_pages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::size_t kFreshMappingBytes = std::size_t{32} << 20;
+  if (bytes <= kFreshMappingBytes) return;
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(kHuge - 1);
+  // A hint only: without THP (or on an old kernel) madvise fails and nothing changes.
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+FieldArray dense_field(Index rows, Index cols) {
+  FieldArray field(rows, cols);
+  advise_huge_pages(field.data(), static_cast<std::size_t>(field.size()) * sizeof(double));
+  return field;
+}
 
 void set_memory_limit(std::size_t bytes) { g_limit = bytes; }
 

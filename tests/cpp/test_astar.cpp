@@ -218,6 +218,31 @@ TEST(AStar, WeightedHeuristicIsBounded) {
   EXPECT_LE(weighted.cost, 2.0 * optimal.cost + 1e-12);
 }
 
+// Weight 1 searches with the radix heap, any other weight with the 4-ary heap
+// (open_list.hpp). At 1 + 1e-12 both must find the optimum; the order of near-ties can
+// differ, so the paths may be other optimal ones.
+TEST(AStar, RadixAndFourAryOpenListsFindTheSameOptimum) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 40; ++trial) {
+    OccupancyArray occ(48, 64);
+    for (Index i = 0; i < occ.size(); ++i) occ.data()[i] = unit(rng) < 0.2;
+    occ(0, 0) = occ(47, 63) = 0;
+    FieldArray u(48, 64);
+    for (Index i = 0; i < u.size(); ++i) u.data()[i] = trial % 2 ? 0.0 : 5.0 * unit(rng);
+    for (CostModel model : {CostModel::ADDITIVE, CostModel::LENGTH_WEIGHTED, CostModel::TRAPEZOID}) {
+      AStarParams p = params(model, 1.0);
+      const AStarResult radix = plan_astar(occ, u, {0, 0}, {47, 63}, p);
+      p.heuristic_weight = 1.0 + 1e-12;
+      const AStarResult heap = plan_astar(occ, u, {0, 0}, {47, 63}, p);
+      ASSERT_EQ(radix.status, heap.status) << trial;
+      if (radix.status == AStarStatus::REACHED) {
+        EXPECT_NEAR(radix.cost, heap.cost, 1e-9 * radix.cost) << trial << " " << to_string(model);
+      }
+    }
+  }
+}
+
 TEST(AStar, BoundedWork) {
   const OccupancyArray occ = OccupancyArray::Zero(50, 50);
   FieldArray u = FieldArray::Constant(50, 50, 3.0);

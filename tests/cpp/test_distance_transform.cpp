@@ -103,6 +103,29 @@ TEST(DistanceTransform, SingleObstacleGivesExactEuclideanDistances) {
   EXPECT_DOUBLE_EQ(d(0, 0), 5.0);  // The 3-4-5 triangle, exactly.
 }
 
+// Below 16384 rows the column distances are int16, from 16384 on int32: both sides of
+// the switch, with a distance of 16383 rows (the largest int16 case) and beyond.
+TEST(DistanceTransform, TallMapsOnBothSidesOfTheInt16Switch) {
+  const auto exact = [](Index dr, Index dc) { return std::sqrt(static_cast<double>(dr * dr + dc * dc)); };
+  for (Index rows : {Index{16383}, Index{16384}, Index{20001}}) {
+    OccupancyArray occ = OccupancyArray::Zero(rows, 3);
+    occ(0, 1) = 1;
+    occ(rows / 2, 2) = 1;
+    const FieldArray d = distance_transform(occ);
+    for (Index r = 0; r < rows; r += 97) {
+      for (Index c = 0; c < 3; ++c) {
+        const double to_first = exact(r, c - 1);
+        const double to_second = exact(r - rows / 2, c - 2);
+        ASSERT_EQ(d(r, c), std::min(to_first, to_second)) << rows << " (" << r << ", " << c << ")";
+      }
+    }
+    EXPECT_EQ(d(rows - 1, 1), exact(rows - 1 - rows / 2, 1));
+  }
+  OccupancyArray lone = OccupancyArray::Zero(16383, 1);
+  lone(0, 0) = 1;
+  EXPECT_EQ(distance_transform(lone)(16382, 0), 16382.0);
+}
+
 TEST(DistanceTransform, ObstaclesOnEachBorder) {
   for (int side = 0; side < 4; ++side) {
     OccupancyArray occ = OccupancyArray::Zero(6, 8);

@@ -23,6 +23,12 @@
 // and U(b) both are), or lambda xi x^2 / 2 (additive). Hence c = lambda xi / 6, and
 // lambda xi / (6 sqrt 2) for additive. Far from the goal the attractive part dominates
 // the cost, so the bound cuts the expansions by orders of magnitude.
+//
+// The open list: with every heuristic above at weight 1 (consistent) the popped f never
+// decreases, so it is a radix heap on the bits of f (R. K. Ahuja, K. Mehlhorn, J. B.
+// Orlin, R. E. Tarjan, "Faster Algorithms for the Shortest Path Problem", J. ACM 37(2),
+// 1990); weighted A* uses a 4-ary heap. Both pop by f, then the larger g, then the
+// smaller cell, so that results are deterministic.
 #pragma once
 
 #include "hapf/grid.hpp"
@@ -129,7 +135,7 @@ class AStarPlanner {
   static double heuristic(const Heuristic& h, Index row, Index col, const Cell& goal);
   static const Move* kMoves();
   enum class Outcome { REACHED, EXHAUSTED, EXPANSION_LIMIT, TIME_LIMIT };
-  template <CostModel Model>
+  template <CostModel Model, typename OpenListType>
   Outcome search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h, double lambda,
               std::uint32_t open_mark, AStarResult& result);
   FieldView distance();

@@ -10,7 +10,7 @@
 
 namespace hapf {
 
-/// Bytes per cell a distance transform allocates: the float64 output and an int32 scratch.
+/// Bytes per cell a distance transform allocates, at most: the float64 output and an int16 (under 16384 rows) or int32 scratch.
 constexpr double kDistanceBytesPerCell = 12.0;
 
 /// Distance in cells from each cell centre to the nearest obstacle centre; 0 on obstacles, +inf everywhere without obstacles.

@@ -1,0 +1,104 @@
+#include "hapf/open_list.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <set>
+#include <tuple>
+#include <vector>
+
+namespace hapf {
+namespace {
+
+// The oracle's order, written out on the values: f, then the larger g, then the smaller cell.
+using Key = std::tuple<double, float, std::uint32_t>;
+struct OracleOrder {
+  bool operator()(const Key& a, const Key& b) const {
+    if (std::get<0>(a) != std::get<0>(b)) return std::get<0>(a) < std::get<0>(b);
+    if (std::get<1>(a) != std::get<1>(b)) return std::get<1>(a) > std::get<1>(b);
+    return std::get<2>(a) < std::get<2>(b);
+  }
+};
+
+Key key_of(const OpenEntry& e) {
+  double f = 0;
+  std::memcpy(&f, &e.f, sizeof f);
+  const auto g_bits = static_cast<std::uint32_t>(~(e.tie >> 32));
+  float g = 0;
+  std::memcpy(&g, &g_bits, sizeof g);
+  return {f, g, e.cell()};
+}
+
+TEST(OpenList, EntryOrderIsTheValueOrder) {
+  const OpenEntry a = open_entry(2.0, 1.0, 7);
+  EXPECT_TRUE(before(open_entry(1.0, 0.0, 9), a));   // smaller f
+  EXPECT_TRUE(before(open_entry(2.0, 1.5, 9), a));   // equal f, larger g
+  EXPECT_TRUE(before(open_entry(2.0, 1.0, 3), a));   // equal f and g, smaller cell
+  EXPECT_FALSE(before(a, a));
+  EXPECT_TRUE(before(open_entry(0.0, 0.0, 0), open_entry(1e-300, 0.0, 0)));  // denormals order too
+  EXPECT_TRUE(before(open_entry(1e300, 0.0, 0), open_entry(INFINITY, 0.0, 0)));
+  EXPECT_EQ(key_of(a), Key(2.0, 1.0f, 7u));
+}
+
+// Interleaved pushes and pops, as in a search, against a std::multiset. Values come from
+// a few distinct levels so that ties on f and on g are frequent.
+template <typename Heap>
+void check_against_oracle(bool monotone, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> level(0, 40);
+  std::uniform_int_distribution<std::uint32_t> cell(0, 50);
+  std::bernoulli_distribution pop_now(0.45);
+  Heap heap;
+  std::multiset<Key, OracleOrder> oracle;
+  double last = 0.0;
+  for (int step = 0; step < 20000; ++step) {
+    if (!oracle.empty() && pop_now(rng)) {
+      const OpenEntry e = heap.pop();
+      ASSERT_EQ(key_of(e), *oracle.begin()) << "step " << step;
+      oracle.erase(oracle.begin());
+      last = std::get<0>(key_of(e));
+    } else {
+      // Monotone use: f at or above the last popped f, as a consistent heuristic gives.
+      const double f = (monotone ? last : 0.0) + 0.25 * level(rng);
+      const double g = 0.5 * level(rng);
+      const OpenEntry e = open_entry(f, g, cell(rng));
+      heap.push(e);
+      oracle.insert(key_of(e));
+    }
+    ASSERT_EQ(heap.size(), oracle.size());
+  }
+  while (!oracle.empty()) {
+    ASSERT_EQ(key_of(heap.pop()), *oracle.begin());
+    oracle.erase(oracle.begin());
+  }
+  EXPECT_TRUE(heap.empty());
+}
+
+TEST(OpenList, FourAryHeapPopsInOrder) {
+  for (std::uint32_t seed : {1u, 2u, 3u}) check_against_oracle<FourAryHeap>(false, seed);
+}
+
+TEST(OpenList, RadixHeapPopsInOrderWhenMonotone) {
+  for (std::uint32_t seed : {1u, 2u, 3u}) check_against_oracle<RadixHeap>(true, seed);
+}
+
+TEST(OpenList, RadixHeapRaisesAnEntryBelowTheLastPopped) {
+  RadixHeap heap;
+  heap.push(open_entry(5.0, 1.0, 1));
+  heap.push(open_entry(9.0, 1.0, 2));
+  EXPECT_EQ(heap.pop().cell(), 1u);
+  // 4.999... arrives after 5 popped (a rounding in a search): it is taken as 5 and pops
+  // before 9; the heap stays well formed.
+  heap.push(open_entry(std::nextafter(5.0, 0.0), 2.0, 3));
+  const OpenEntry raised = heap.pop();
+  EXPECT_EQ(raised.cell(), 3u);
+  EXPECT_EQ(std::get<0>(key_of(raised)), 5.0);
+  EXPECT_EQ(heap.pop().cell(), 2u);
+  EXPECT_TRUE(heap.empty());
+}
+
+}  // namespace
+}  // namespace hapf
