@@ -42,7 +42,7 @@ test-fuzz: $(STAMP)
 	build/fuzz/tests/fuzz/fuzz_astar -max_total_time=$(FUZZ_SECONDS) -seed=1 -max_len=300 build/fuzz/corpus/astar 2>&1 | grep -E "^(Done|INFO: -max_total)|ERROR|SUMMARY" ; test $${PIPESTATUS[0]} -eq 0
 
 lint: $(STAMP)
-	$(BIN)/ruff check python tests/python scripts
+	$(BIN)/ruff check python tests/python scripts benchmarks
 
 test-python: $(STAMP)
 	$(BIN)/python -m pytest

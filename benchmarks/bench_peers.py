@@ -75,7 +75,13 @@ def numpy_potential(d: np.ndarray, goal: tuple[int, int], p: hapf.FieldParams) -
 
 
 def alternate(tasks: dict[str, Callable[[], Any]], repeats: int) -> dict[str, float]:
-    """Median seconds of each callable, the callables run in turn within every repeat."""
+    """Median seconds of each callable, the callables run in turn within every repeat.
+
+    Each callable runs once untimed first, so that no contestant's median carries the
+    one-off costs of a first call (thread pools started, buffers allocated, caches cold).
+    """
+    for fn in tasks.values():
+        fn()
     times: dict[str, list[float]] = {name: [] for name in tasks}
     for _ in range(repeats):
         for name, fn in tasks.items():

@@ -31,13 +31,11 @@ def main() -> int:
     for map_path, scen_path in pairs:
         start = time.perf_counter()
         checks = list(movingai.check_scenarios(map_path, scen_path))
-        seconds = time.perf_counter() - start
-        agree = sum(c.agrees for c in checks)
-        failures += len(checks) - agree
-        worst = max((c.error for c in checks), default=0.0)
+        summary = movingai.summarize(checks, time.perf_counter() - start)
+        failures += summary.rows - summary.agree
         name = scen_path.relative_to(args.root / "scen")
-        print(f"| {name} | {len(checks)} | {agree} | {worst:.3g} | "
-              f"{1e3 * seconds / max(1, len(checks)):.2f} |", flush=True)
+        print(f"| {name} | {summary.rows} | {summary.agree} | {summary.max_error:.3g} | "
+              f"{summary.ms_per_query:.2f} |", flush=True)
     print(f"\n{'all agree' if failures == 0 else f'{failures} disagreements'}")
     return 0 if failures == 0 else 1
 

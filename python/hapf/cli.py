@@ -157,17 +157,16 @@ def _scenarios(args: argparse.Namespace) -> int:
     map_path = Path(args.map) if args.map else movingai.map_for_scenarios(scen)
     start = time.perf_counter()
     checks = list(movingai.check_scenarios(map_path, scen))
-    seconds = time.perf_counter() - start
-    agree = sum(c.agrees for c in checks)
-    worst = max((c.error for c in checks), default=0.0)
+    summary = movingai.summarize(checks, time.perf_counter() - start)
     if args.json:
         print(json.dumps([{"start": list(c.scenario.start), "goal": list(c.scenario.goal),
                            "optimal_length": c.scenario.optimal_length, "length": c.length,
                            "error": c.error, "agrees": c.agrees} for c in checks]))
     else:
-        print(f"{scen.name}: {agree}/{len(checks)} agree with the published optimal length "
-              f"(max |diff| {worst:.3g}), {1e3 * seconds / max(1, len(checks)):.2f} ms per query")
-    return 0 if agree == len(checks) else 1
+        print(f"{scen.name}: {summary.agree}/{summary.rows} agree with the published optimal "
+              f"length (max |diff| {summary.max_error:.3g}), "
+              f"{summary.ms_per_query:.2f} ms per query")
+    return 0 if summary.all_agree else 1
 
 
 def _sweep(args: argparse.Namespace) -> int:

@@ -203,6 +203,28 @@ def check_scenarios(
                     result.status.name)
 
 
+@dataclass(frozen=True)
+class Summary:
+    """How the rows of one scenario file came out."""
+
+    rows: int
+    agree: int
+    max_error: float
+    ms_per_query: float
+
+    @property
+    def all_agree(self) -> bool:
+        return self.agree == self.rows
+
+
+def summarize(checks: list[Check], seconds: float) -> Summary:
+    """Rows, agreeing rows, the largest |difference| and the time per query of ``checks``,
+    which took ``seconds`` to plan."""
+    return Summary(rows=len(checks), agree=sum(c.agrees for c in checks),
+                   max_error=max((c.error for c in checks), default=0.0),
+                   ms_per_query=1e3 * seconds / max(1, len(checks)))
+
+
 def sample_rows(scen_path: Path, count: int, seed: int = 0) -> list[int]:
     """Every row of the hardest bucket plus a seeded random rest, ``count`` rows in all."""
     scenarios = read_scenarios(scen_path)

@@ -83,3 +83,21 @@ def test_malformed_files(tmp_path):
     scen.write_text("no version\n")
     with pytest.raises(ValueError, match="version"):
         movingai.read_scenarios(scen)
+
+
+def test_summarize_counts_agreement_error_and_time():
+    s = movingai.read_scenarios(ROOT / "scen" / "arena2.map.scen")[0]
+    checks = [
+        movingai.Check(s, s.optimal_length, 0.0, 1e-6, "REACHED"),
+        movingai.Check(s, s.optimal_length + 0.5, 0.5, 1e-6, "REACHED"),  # too far off
+        movingai.Check(s, float("inf"), float("inf"), 1e-6, "NO_PATH"),
+        movingai.Check(s, s.optimal_length + 1e-7, 1e-7, 1e-6, "REACHED"),
+    ]
+    summary = movingai.summarize(checks, seconds=0.002)
+    assert (summary.rows, summary.agree) == (4, 2)
+    assert summary.max_error == float("inf")
+    assert summary.ms_per_query == 0.5
+    assert not summary.all_agree
+    empty = movingai.summarize([], seconds=0.0)
+    assert (empty.rows, empty.agree, empty.max_error, empty.ms_per_query) == (0, 0, 0.0, 0.0)
+    assert empty.all_agree

@@ -124,15 +124,16 @@ class RadixHeap {
     if (e.f == last_) {
       equal_.push(e);
     } else {
-      buckets_[bucket(e.f)].push_back(e);
+      put(e);
     }
   }
 
   /// Removes and returns the first entry; the heap must not be empty.
   OpenEntry pop() {
     if (equal_.empty()) {
-      std::size_t b = 1;
-      while (buckets_[b].empty()) ++b;
+      // The lowest non-empty bucket, from the bit mask of non-empty ones.
+      const std::size_t b = static_cast<std::size_t>(count_trailing_zeros(nonempty_)) + 1;
+      nonempty_ &= nonempty_ - 1;
       std::vector<OpenEntry>& from = buckets_[b];
       std::uint64_t lowest = from.front().f;
       for (const OpenEntry& e : from) lowest = std::min(lowest, e.f);
@@ -141,7 +142,7 @@ class RadixHeap {
         if (e.f == last_) {
           equal_.push(e);
         } else {
-          buckets_[bucket(e.f)].push_back(e);  // a bucket below b
+          put(e);  // into a bucket below b
         }
       }
       from.clear();
@@ -151,8 +152,10 @@ class RadixHeap {
   }
 
  private:
-  std::size_t bucket(std::uint64_t f) const {
-    return static_cast<std::size_t>(64 - count_leading_zeros(f ^ last_));
+  void put(const OpenEntry& e) {
+    const auto b = static_cast<std::size_t>(64 - count_leading_zeros(e.f ^ last_));
+    buckets_[b].push_back(e);
+    nonempty_ |= std::uint64_t{1} << (b - 1);
   }
   static int count_leading_zeros(std::uint64_t x) {  // x != 0
 #if defined(__GNUC__) || defined(__clang__)
@@ -163,9 +166,19 @@ class RadixHeap {
     return n;
 #endif
   }
+  static int count_trailing_zeros(std::uint64_t x) {  // x != 0
+#if defined(__GNUC__) || defined(__clang__)
+    return __builtin_ctzll(x);
+#else
+    int n = 0;
+    for (std::uint64_t bit = 1; !(x & bit); bit <<= 1) ++n;
+    return n;
+#endif
+  }
 
   FourAryHeap equal_;
   std::vector<OpenEntry> buckets_[65];
+  std::uint64_t nonempty_ = 0;  // bit b - 1 set: bucket b holds entries
   std::uint64_t last_ = 0;
   std::size_t size_ = 0;
 };
