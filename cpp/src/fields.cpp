@@ -102,18 +102,26 @@ void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& para
     // The same cases and arithmetic as repulsive_potential, a row at a time.
     if (half_eta == 0.0) {
       rep = (rho == 0.0).select(kInf, Row::Zero(cols));
-    } else if (std::isinf(rho0)) {
-      rep = (rho == 0.0).select(kInf, half_eta * rho.inverse().square());
     } else {
-      rep = (rho == 0.0).select(
-          kInf, (rho < rho0).select(half_eta * ((rho0 - rho) / (rho * rho0)).square(), 0.0));
+      // The excess 1/rho - 1/rho0, then (half_eta * excess) * excess in that order, so
+      // that the roundings are repulsive_potential's.
+      if (std::isinf(rho0)) {
+        rep = rho.inverse();
+      } else {
+        rep = (rho0 - rho) / (rho * rho0);
+      }
+      rep = (rho == 0.0).select(kInf, (rho < rho0).select((half_eta * rep) * rep, 0.0));
     }
     const Index at = r * cols;
     Eigen::Map<Row> out(total + at, cols);
     if (attractive || with_attractive) {
       att = half_xi * (dc2 + dr * dr);
       if (attractive) Eigen::Map<Row>(attractive + at, cols) = att;
-      out = with_attractive ? Row(att + rep) : rep;
+      if (with_attractive) {
+        out = att + rep;
+      } else {
+        out = rep;
+      }
     } else {
       out = rep;
     }

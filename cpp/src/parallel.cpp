@@ -100,10 +100,14 @@ class Pool {
 
   // Why spin before sleeping: a distance transform is two rounds back to back, and
   // waking a sleeping thread (a futex, on a VM an interprocessor interrupt) costs about
-  // as much as a round on a small grid. A worker polls for the next round for ~200 us.
+  // as much as a round on a small grid. Why only ~50 us: that covers the rounds of one
+  // call and calls in a tight loop, and a longer spin costs more than it saves on a
+  // shared host, where a spinning worker takes CPU time from the threads that do work.
+  // Measured (400 x 600 EDT against OpenCV's, alternating, 41 calls per trial, one noisy
+  // hour): median ratio 1.06 with a 200 us spin, 0.66 to 0.70 with 20 to 50 us.
   void work(int id, unsigned long seen) {
     for (;;) {
-      const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+      const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
       while (round_.load(std::memory_order_acquire) == seen &&
              std::chrono::steady_clock::now() < spin_until) {
       }

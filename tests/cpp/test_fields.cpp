@@ -149,6 +149,29 @@ TEST(Fields, NoRepulsiveGainIsNoRepulsionEvenWhenOneOverRhoOverflows) {
   EXPECT_FALSE(compute_fields(occ, {0, 3}, p).total.isNaN().any());
 }
 
+// The vectorised rows and the scalar formula round alike: each cell equals
+// repulsive_potential() bit for bit, at any distance scale and offset.
+TEST(Fields, EveryDistanceScaleMatchesTheScalarFormulaExactly) {
+  FieldArray d(4, 64);
+  for (Index i = 0; i < d.size(); ++i) d.data()[i] = std::sqrt(static_cast<double>(i % 97)) * 1.37;
+  d(0, 0) = kInf;
+  for (double scale : {1.0, 2.0, 8.0, 0.5, 0x1p-1000, 0x1p-1060, 3.0, 0.1, 1e-300}) {
+    FieldParams p;
+    p.distance_scale = scale;
+    p.influence_distance = 20.0;
+    for (double offset : {0.0, 0.25}) {
+      p.distance_offset = offset;
+      const FieldArray u = potential_field(d, {2, 7}, p, /*attractive=*/false);
+      for (Index i = 0; i < d.size(); ++i) {
+        const double expected = repulsive_potential(d.data()[i], p);
+        ASSERT_TRUE(u.data()[i] == expected || (std::isnan(u.data()[i]) && std::isnan(expected)))
+            << "scale " << scale << " offset " << offset << " cell " << i << ": " << u.data()[i]
+            << " vs " << expected;
+      }
+    }
+  }
+}
+
 TEST(Fields, SingleRowGridHasZeroRowGradient) {
   const Fields f = compute_fields(OccupancyArray::Zero(1, 4), {0, 0}, FieldParams{});
   EXPECT_TRUE((f.gradient_row == 0.0).all());
