@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -122,21 +123,25 @@ class Scratch {
  public:
   template <typename T>
   T* get(size_t cells) {
-    const size_t words = (cells * sizeof(T) + sizeof(std::int32_t) - 1) / sizeof(std::int32_t);
-    if (words_ < words) {
+    const size_t bytes = cells * sizeof(T);
+    if (bytes_ < bytes) {
       buffer_.reset();  // release first: never hold two
-      words_ = 0;
-      buffer_.reset(new std::int32_t[words]);  // left uninitialised: advised before first touch
-      words_ = words;
-      advise_huge_pages(buffer_.get(), words * sizeof(std::int32_t));
+      bytes_ = 0;
+      // Raw storage, as an allocator takes it, so that it can hold int16 or int32 values;
+      // left uninitialised, so that it is advised before its first touch.
+      buffer_.reset(::operator new(bytes));
+      bytes_ = bytes;
+      advise_huge_pages(buffer_.get(), bytes);
     }
-    // The int32 array's storage reused for T: T is int16 or int32, suitably aligned.
-    return reinterpret_cast<T*>(buffer_.get());
+    return static_cast<T*>(buffer_.get());
   }
 
  private:
-  std::unique_ptr<std::int32_t[]> buffer_;
-  size_t words_ = 0;
+  struct Release {
+    void operator()(void* p) const { ::operator delete(p); }
+  };
+  std::unique_ptr<void, Release> buffer_;
+  size_t bytes_ = 0;
 };
 
 template <typename T>
