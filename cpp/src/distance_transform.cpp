@@ -144,12 +144,17 @@ class Scratch {
   size_t bytes_ = 0;
 };
 
+// One per thread, shared by the int16 and int32 transforms so that a thread never holds two.
+Scratch& thread_scratch() {
+  thread_local Scratch scratch;
+  return scratch;
+}
+
 template <typename T>
 void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out) {
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
-  thread_local Scratch scratch;
-  T* g = scratch.get<T>(static_cast<size_t>(rows * cols));
+  T* g = thread_scratch().get<T>(static_cast<size_t>(rows * cols));
   // Columns are independent in step 1 and rows in step 2: each splits across threads.
   // The grain keeps a thread's share at 32k cells or more.
   parallel_for(cols, std::max<Index>(1, (1 << 15) / rows),
