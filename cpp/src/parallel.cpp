@@ -104,7 +104,7 @@ class Pool {
   // call and calls in a tight loop, and a longer spin costs more than it saves on a
   // shared host, where a spinning worker takes CPU time from the threads that do work.
   // Measured (400 x 600 EDT against OpenCV's, alternating, 41 calls per trial, one noisy
-  // hour): median ratio 1.06 with a 200 us spin, 0.66 to 0.70 with 20 to 50 us.
+  // hour): median ratio 1.06 with a 200 us spin, 0.66 with 20 us and 0.71 with 50 us.
   void work(int id, unsigned long seen) {
     for (;;) {
       const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
