@@ -116,8 +116,8 @@ void bind_fields(py::module_& m) {
         const BorrowedField d = borrow_field(distance, "distance");
         const Cell g = to_cell(goal, "goal");
         const FieldParams p = params ? *params : FieldParams{};
-        p.validate();
-        require_in_bounds(d.array.shape(0), d.array.shape(1), g, "goal");
+        // potential_field_into checks the parameters and the goal; only the output
+        // buffer, taken here, needs its memory checked first.
         require_memory(d.array.shape(0), d.array.shape(1), 8.0, "potential_field");
         std::unique_ptr<FieldArray> out =
             FieldRecycler::instance().take(d.array.shape(0), d.array.shape(1));

@@ -12,7 +12,6 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
-#include <vector>
 
 namespace hapf {
 namespace {
@@ -159,7 +158,7 @@ const AStarPlanner::Move* AStarPlanner::kMoves() {
 }
 
 template <CostModel Model, typename OpenListType>
-AStarPlanner::Outcome AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h,
+AStarStatus AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h,
                           double lambda, std::uint32_t open_mark, AStarResult& result) {
   const std::uint32_t closed_mark = open_mark + 1;
   const Move* moves = kMoves();
@@ -200,13 +199,13 @@ AStarPlanner::Outcome AStarPlanner::search(Index start_id, Index goal_id, const 
     if (cur == goal_id) {
       stamp_at[cur] = closed_mark;
       ++result.expansions;
-      return Outcome::REACHED;
+      return AStarStatus::REACHED;
     }
     // Bounded work: the limits are checked before an expansion; the clock only every
     // 1024 expansions, so that it costs nothing measurable.
-    if (max_expansions > 0 && result.expansions >= max_expansions) return Outcome::EXPANSION_LIMIT;
+    if (max_expansions > 0 && result.expansions >= max_expansions) return AStarStatus::EXPANSION_LIMIT;
     if (timed && (result.expansions & 1023) == 0 && std::chrono::steady_clock::now() > deadline) {
-      return Outcome::TIME_LIMIT;
+      return AStarStatus::TIME_LIMIT;
     }
     stamp_at[cur] = closed_mark;
     ++result.expansions;
@@ -250,7 +249,7 @@ AStarPlanner::Outcome AStarPlanner::search(Index start_id, Index goal_id, const 
       }
     }
   }
-  return Outcome::EXHAUSTED;
+  return AStarStatus::NO_PATH;
 }
 
 AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attractive_gain) {
@@ -295,16 +294,16 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attra
     }
     return search<kModel, FourAryHeap>(start_id, goal_id, goal, h, lambda, open_mark, result);
   };
-  Outcome outcome = Outcome::EXHAUSTED;
+  AStarStatus status = AStarStatus::NO_PATH;
   switch (model) {
     case CostModel::ADDITIVE:
-      outcome = run(std::integral_constant<CostModel, CostModel::ADDITIVE>{});
+      status = run(std::integral_constant<CostModel, CostModel::ADDITIVE>{});
       break;
     case CostModel::LENGTH_WEIGHTED:
-      outcome = run(std::integral_constant<CostModel, CostModel::LENGTH_WEIGHTED>{});
+      status = run(std::integral_constant<CostModel, CostModel::LENGTH_WEIGHTED>{});
       break;
     case CostModel::TRAPEZOID:
-      outcome = run(std::integral_constant<CostModel, CostModel::TRAPEZOID>{});
+      status = run(std::integral_constant<CostModel, CostModel::TRAPEZOID>{});
       break;
   }
 
@@ -314,10 +313,8 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attra
       result.expanded.data()[i] = stamp_[i] == closed_mark ? 1 : 0;
     }
   }
-  if (outcome != Outcome::REACHED) {
-    result.status = outcome == Outcome::EXHAUSTED         ? AStarStatus::NO_PATH
-                    : outcome == Outcome::EXPANSION_LIMIT ? AStarStatus::EXPANSION_LIMIT
-                                                          : AStarStatus::TIME_LIMIT;
+  if (status != AStarStatus::REACHED) {
+    result.status = status;
     return result;
   }
 

@@ -114,14 +114,10 @@ void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& para
     }
     const Index at = r * cols;
     Eigen::Map<Row> out(total + at, cols);
-    if (attractive || with_attractive) {
-      att = half_xi * (dc2 + dr * dr);
-      if (attractive) Eigen::Map<Row>(attractive + at, cols) = att;
-      if (with_attractive) {
-        out = att + rep;
-      } else {
-        out = rep;
-      }
+    if (attractive || with_attractive) att = half_xi * (dc2 + dr * dr);
+    if (attractive) Eigen::Map<Row>(attractive + at, cols) = att;
+    if (with_attractive) {
+      out = att + rep;
     } else {
       out = rep;
     }

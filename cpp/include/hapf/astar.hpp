@@ -134,9 +134,9 @@ class AStarPlanner {
   };
   static double heuristic(const Heuristic& h, Index row, Index col, const Cell& goal);
   static const Move* kMoves();
-  enum class Outcome { REACHED, EXHAUSTED, EXPANSION_LIMIT, TIME_LIMIT };
+  // REACHED, NO_PATH (open list exhausted), EXPANSION_LIMIT or TIME_LIMIT.
   template <CostModel Model, typename OpenListType>
-  Outcome search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h, double lambda,
+  AStarStatus search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h, double lambda,
               std::uint32_t open_mark, AStarResult& result);
   FieldView distance();
 
