@@ -3,6 +3,7 @@ find_package(pybind11 2.12 CONFIG REQUIRED)
 
 pybind11_add_module(hapf_cpp
   src/module.cpp
+  src/bind_plan_status.cpp
   src/bind_grid.cpp
   src/bind_distance_transform.cpp
   src/bind_fields.cpp

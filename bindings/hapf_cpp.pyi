@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import ClassVar, Optional, Tuple
+from typing import Any, ClassVar, Dict, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -10,6 +10,37 @@ import numpy.typing as npt
 __version__: str
 
 Cell = Tuple[int, int]
+
+class PlanStatus:
+    REACHED: ClassVar[PlanStatus]
+    NO_PATH: ClassVar[PlanStatus]
+    START_BLOCKED: ClassVar[PlanStatus]
+    GOAL_BLOCKED: ClassVar[PlanStatus]
+    LOCAL_MINIMUM: ClassVar[PlanStatus]
+    OSCILLATION: ClassVar[PlanStatus]
+    COLLISION: ClassVar[PlanStatus]
+    MAX_ITERATIONS: ClassVar[PlanStatus]
+    EXPANSION_LIMIT: ClassVar[PlanStatus]
+    TIME_LIMIT: ClassVar[PlanStatus]
+    __members__: ClassVar[Dict[str, PlanStatus]]
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+class _PlanResult:
+    """Stub only: the result core that every planner's result has."""
+
+    @property
+    def status(self) -> PlanStatus: ...
+    @property
+    def metrics(self) -> PathMetrics: ...
+    @property
+    def iterations(self) -> Optional[int]: ...
+    @property
+    def expansions(self) -> Optional[int]: ...
+    @property
+    def expanded(self) -> Optional[npt.NDArray[np.bool_]]: ...
 
 class GridMap:
     def __init__(
@@ -58,7 +89,9 @@ class FieldParams:
     def paper_table1() -> FieldParams: ...
     @staticmethod
     def paper_table2() -> FieldParams: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
     def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
     def rho(self, distance: float) -> float: ...
 
 class Fields:
@@ -105,6 +138,7 @@ class PaperMap:
     def goal(self) -> Cell: ...
 
 def paper_map(number: int) -> PaperMap: ...
+# Private, for the tests only (not API).
 def _occupancy_data_address(occupancy: npt.ArrayLike) -> int: ...
 
 class PathMetrics:
@@ -125,19 +159,6 @@ def path_metrics(
     path: npt.ArrayLike, distance: npt.ArrayLike, potential: npt.ArrayLike
 ) -> PathMetrics: ...
 def path_collision_free(path: npt.ArrayLike, distance: npt.ArrayLike) -> bool: ...
-
-class ApfStatus:
-    REACHED: ClassVar[ApfStatus]
-    LOCAL_MINIMUM: ClassVar[ApfStatus]
-    OSCILLATION: ClassVar[ApfStatus]
-    COLLISION: ClassVar[ApfStatus]
-    MAX_ITERATIONS: ClassVar[ApfStatus]
-    START_BLOCKED: ClassVar[ApfStatus]
-    TIME_LIMIT: ClassVar[ApfStatus]
-    @property
-    def name(self) -> str: ...
-    @property
-    def value(self) -> int: ...
 
 class ApfParams:
     step: float
@@ -160,35 +181,19 @@ class ApfParams:
         oscillation_radius: float = 2.0,
         time_limit: float = 0.0,
     ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
     def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
 
-class ApfResult:
-    @property
-    def status(self) -> ApfStatus: ...
+class ApfResult(_PlanResult):
     @property
     def path(self) -> npt.NDArray[np.float64]: ...
     @property
-    def iterations(self) -> int: ...
-    @property
     def stop_point(self) -> Tuple[float, float]: ...
-    @property
-    def metrics(self) -> PathMetrics: ...
 
 def plan_apf(
     fields: Fields, start: Cell, goal: Cell, params: Optional[ApfParams] = None
 ) -> ApfResult: ...
-
-class AStarStatus:
-    REACHED: ClassVar[AStarStatus]
-    NO_PATH: ClassVar[AStarStatus]
-    START_BLOCKED: ClassVar[AStarStatus]
-    GOAL_BLOCKED: ClassVar[AStarStatus]
-    EXPANSION_LIMIT: ClassVar[AStarStatus]
-    TIME_LIMIT: ClassVar[AStarStatus]
-    @property
-    def name(self) -> str: ...
-    @property
-    def value(self) -> int: ...
 
 class AStarParams:
     cost_model: str
@@ -213,27 +218,17 @@ class AStarParams:
         max_expansions: int = 0,
         time_limit: float = 0.0,
     ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
     def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
 
-class _SearchOutcome:
-    """Stub only: the search properties that AStarResult and HybridResult both have."""
-
-    @property
-    def status(self) -> AStarStatus: ...
+class AStarResult(_PlanResult):
     @property
     def path(self) -> npt.NDArray[np.int64]: ...
     @property
     def cost(self) -> float: ...
     @property
     def length(self) -> float: ...
-    @property
-    def expansions(self) -> int: ...
-    @property
-    def expanded(self) -> Optional[npt.NDArray[np.bool_]]: ...
-    @property
-    def metrics(self) -> PathMetrics: ...
-
-class AStarResult(_SearchOutcome): ...
 
 class AStarPlanner:
     params: AStarParams
@@ -257,7 +252,7 @@ def plan_astar(
     attractive_gain: float = 0.0,
 ) -> AStarResult: ...
 
-class HybridResult(_SearchOutcome):
+class HybridResult(AStarResult):
     @property
     def distance(self) -> npt.NDArray[np.float64]: ...
     @property

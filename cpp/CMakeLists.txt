@@ -7,6 +7,8 @@ add_library(hapf_core STATIC
   src/apf_planner.cpp
   src/astar.cpp
   src/hybrid.cpp
+  src/heuristics.cpp
+  src/checked_potential.cpp
   src/parallel.cpp
   src/memory.cpp
 )

@@ -103,7 +103,7 @@ void BM_Apf(benchmark::State& state) {
   int iterations = 0;
   for (auto _ : state) {
     const ApfResult r = plan_apf(f, p.start, p.goal, params);
-    iterations = r.iterations;
+    iterations = static_cast<int>(*r.iterations);
     benchmark::DoNotOptimize(r.path.data());
   }
   state.counters["steps"] = iterations;
@@ -117,11 +117,12 @@ void BM_AStar(benchmark::State& state) {
   params.cost_model = static_cast<CostModel>(state.range(1));
   params.compute_metrics = false;
   const double bound = state.range(2) ? p.table2.attractive_gain : 0.0;
+  const Heuristic heuristic = Heuristic::attractive_bound(bound);
   AStarPlanner planner(p.occupancy, u, params);
   Index expansions = 0;
   for (auto _ : state) {
-    const AStarResult r = planner.plan(p.start, p.goal, bound);
-    expansions += r.expansions;
+    const AStarResult r = planner.plan(p.start, p.goal, heuristic);
+    expansions += *r.expansions;
     benchmark::DoNotOptimize(r.cost);
   }
   state.counters["expansions/s"] =
@@ -133,7 +134,7 @@ void BM_HybridEndToEnd(benchmark::State& state) {
   const Problem& p = paper_problem(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     const HybridResult r = plan_hybrid(p.occupancy, p.start, p.goal, p.table2);
-    benchmark::DoNotOptimize(r.search.cost);
+    benchmark::DoNotOptimize(r.cost);
   }
   cells_counter(state, p.occupancy.size());
 }
@@ -219,7 +220,7 @@ void BM_MovingAI(benchmark::State& state, const std::string& name) {
   AStarPlanner planner(s.occupancy, zero, params);
   Index expansions = 0;
   for (auto _ : state) {
-    for (const auto& [a, b] : s.queries) expansions += planner.plan(a, b).expansions;
+    for (const auto& [a, b] : s.queries) expansions += *planner.plan(a, b).expansions;
   }
   state.counters["queries/s"] = benchmark::Counter(
       static_cast<double>(s.queries.size() * state.iterations()), benchmark::Counter::kIsRate);

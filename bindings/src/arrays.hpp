@@ -89,15 +89,6 @@ inline void require_real(const py::array& a, const char* name) {
   }
 }
 
-/// A property setter that keeps a parameter struct valid: the new value is checked before it is stored.
-template <typename Params, typename T, T Params::*Member>
-void set_checked(Params& params, T value) {
-  Params next = params;
-  next.*Member = value;
-  next.validate();
-  params = next;
-}
-
 /// Borrows a 2-D real-valued field; float64 C-contiguous is read in place, other layouts or real dtypes are converted.
 inline BorrowedField borrow_field(const py::handle& obj, const char* name) {
   py::array a = as_ndarray(obj, name);

@@ -1,79 +1,21 @@
 #include "arrays.hpp"
+#include "bind_params.hpp"
 #include "hapf/fields.hpp"
 #include "hapf/memory.hpp"
 
 namespace hapf::py_bind {
-namespace {
-
-std::string repr(const FieldParams& p) {
-  return "FieldParams(attractive_gain=" + float_repr(p.attractive_gain) +
-         ", repulsive_gain=" + float_repr(p.repulsive_gain) +
-         ", influence_distance=" + float_repr(p.influence_distance) +
-         ", distance_scale=" + float_repr(p.distance_scale) +
-         ", distance_offset=" + float_repr(p.distance_offset) + ")";
-}
-
-
-py::tuple params_state(const FieldParams& p) {
-  return py::make_tuple(p.attractive_gain, p.repulsive_gain, p.influence_distance,
-                        p.distance_scale, p.distance_offset);
-}
-
-}  // namespace
-
 void bind_fields(py::module_& m) {
-  py::class_<FieldParams>(m, "FieldParams",
-                          "Potential-field parameters: U_att = 1/2 xi |x - goal|^2 (cells), "
-                          "U_rep = 1/2 eta (1/rho - 1/rho0)^2 where rho <= rho0 else 0, with rho = "
-                          "d / distance_scale + distance_offset and d the obstacle distance in "
-                          "cells. Defaults are the paper's Table 2.")
-      .def(py::init([](double attractive_gain, double repulsive_gain, double influence_distance,
-                       double distance_scale, double distance_offset) {
-             FieldParams p{attractive_gain, repulsive_gain, influence_distance, distance_scale,
-                           distance_offset};
-             p.validate();
-             return p;
-           }),
-           py::kw_only(), py::arg("attractive_gain") = FieldParams{}.attractive_gain,
-           py::arg("repulsive_gain") = FieldParams{}.repulsive_gain,
-           py::arg("influence_distance") = FieldParams{}.influence_distance,
-           py::arg("distance_scale") = FieldParams{}.distance_scale,
-           py::arg("distance_offset") = FieldParams{}.distance_offset,
-           "Field parameters; ValueError names any parameter out of range.")
-      .def_property("attractive_gain", [](const FieldParams& p) { return p.attractive_gain; },
-                    &set_checked<FieldParams, double, &FieldParams::attractive_gain>, "xi, finite and >= 0.")
-      .def_property("repulsive_gain", [](const FieldParams& p) { return p.repulsive_gain; },
-                    &set_checked<FieldParams, double, &FieldParams::repulsive_gain>, "eta, finite and >= 0.")
-      .def_property("influence_distance", [](const FieldParams& p) { return p.influence_distance; },
-                    &set_checked<FieldParams, double, &FieldParams::influence_distance>,
-                    "rho0, > 0 (+inf: obstacles repel everywhere).")
-      .def_property("distance_scale", [](const FieldParams& p) { return p.distance_scale; },
-                    &set_checked<FieldParams, double, &FieldParams::distance_scale>,
-                    "Divides the obstacle distance in cells; finite and > 0.")
-      .def_property("distance_offset", [](const FieldParams& p) { return p.distance_offset; },
-                    &set_checked<FieldParams, double, &FieldParams::distance_offset>,
-                    "Added to the scaled distance; finite and >= 0 (0 makes obstacles +inf).")
+  bind_params<FieldParams>(m, "FieldParams",
+                           "Potential-field parameters: U_att = 1/2 xi |x - goal|^2 (cells), "
+                           "U_rep = 1/2 eta (1/rho - 1/rho0)^2 where rho <= rho0 else 0, with rho = "
+                           "d / distance_scale + distance_offset and d the obstacle distance in "
+                           "cells. Defaults are the paper's Table 2.")
       .def_static("paper_table1", &FieldParams::paper_table1,
                   "The paper's Table 1 (APF): rho0 2, eta 450, xi 0.0025 on rho = d / 100 + 1.")
       .def_static("paper_table2", &FieldParams::paper_table2,
                   "The paper's Table 2 (hybrid): rho0 20, eta 1000, xi 0.0025 on rho = d in cells.")
-      .def("validate", &FieldParams::validate, "Raises ValueError naming a parameter out of range.")
       .def("rho", &FieldParams::rho, py::arg("distance"),
-           "rho for an obstacle distance in cells.")
-      .def(
-          "__eq__",
-          [](const FieldParams& a, const FieldParams& b) {
-            return params_state(a).equal(params_state(b));
-          },
-          py::arg("other"), "Equal when every parameter is.")
-      .def("__repr__", [](const FieldParams& p) { return repr(p); })
-      .def(py::pickle(&params_state, [](const py::tuple& t) {
-        if (t.size() != 5) throw py::value_error("FieldParams: bad pickle state");
-        FieldParams p{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
-                      t[3].cast<double>(), t[4].cast<double>()};
-        p.validate();
-        return p;
-      }));
+           "rho for an obstacle distance in cells.");
 
   py::class_<Fields>(m, "Fields",
                      "The distance transform and potential fields of one map and goal; every "
@@ -106,7 +48,7 @@ void bind_fields(py::module_& m) {
       .def("__repr__", [](const Fields& f) {
         return "Fields(shape=(" + std::to_string(f.total.rows()) + ", " +
                std::to_string(f.total.cols()) + "), goal=(" + std::to_string(f.goal.row) + ", " +
-               std::to_string(f.goal.col) + "), params=" + repr(f.params) + ")";
+               std::to_string(f.goal.col) + "), params=" + std::string(py::repr(py::cast(f.params))) + ")";
       });
 
   m.def(

@@ -61,7 +61,7 @@ void bind_grid(py::module_& m) {
         return reinterpret_cast<std::uintptr_t>(borrow_occupancy(occupancy).view().data());
       },
       py::arg("occupancy"),
-      "Test hook: the address of the memory the core reads for this occupancy (equal to the "
+      "Private, for the tests only (not API): the address of the memory the core reads for this occupancy (equal to the "
       "array's own address when no copy is made).");
 }
 

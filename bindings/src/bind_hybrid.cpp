@@ -1,14 +1,12 @@
 #include "arrays.hpp"
-#include "bind_astar.hpp"
+#include "bind_search_result.hpp"
 #include "hapf/hybrid.hpp"
 
 namespace hapf::py_bind {
 
 void bind_hybrid(py::module_& m) {
-  py::class_<HybridResult> result(m, "HybridResult",
-                                  "The outcome of a hybrid plan: the A* search and the fields it ran on.");
-  bind_search_properties<HybridResult>(result, [](const HybridResult& r) -> const AStarResult& { return r.search; });
-  result
+  py::class_<HybridResult, AStarResult>(
+      m, "HybridResult", "The outcome of a hybrid plan: the A* result and the fields it ran on.")
       .def_property_readonly(
           "distance", [](py::object self) { return field_view(self.cast<const HybridResult&>().distance, self); },
           "The distance transform (read-only float64 view), in cells.")
@@ -23,7 +21,7 @@ void bind_hybrid(py::module_& m) {
           "potential", [](const HybridResult& r) { return std::string(to_string(r.potential)); },
           "Which field entered the cost: 'total' or 'repulsive'.")
       .def("__repr__", [](const HybridResult& r) {
-        return "HybridResult(" + search_repr(r.search) + ", potential='" + to_string(r.potential) + "')";
+        return "HybridResult(" + search_repr(r) + ", potential='" + to_string(r.potential) + "')";
       });
 
   m.def(
@@ -36,7 +34,7 @@ void bind_hybrid(py::module_& m) {
         const Cell g = to_cell(goal, "goal");
         const FieldParams fp = field_params ? *field_params : FieldParams::paper_table2();
         const AStarParams ap = astar_params ? *astar_params : AStarParams{};
-        const HybridPotential which = hybrid_potential_from_string(potential);
+        const HybridPotential which = from_string<HybridPotential>(potential);
         py::gil_scoped_release release;
         return plan_hybrid(occ.view(), s, g, fp, ap, which);
       },

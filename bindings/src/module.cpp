@@ -6,6 +6,7 @@
 namespace py = pybind11;
 
 namespace hapf::py_bind {
+void bind_plan_status(py::module_& m);
 void bind_grid(py::module_& m);
 void bind_distance_transform(py::module_& m);
 void bind_fields(py::module_& m);
@@ -30,6 +31,7 @@ PYBIND11_MODULE(hapf_cpp, m) {
       PyErr_SetString(PyExc_MemoryError, e.what());
     }
   });
+  hapf::py_bind::bind_plan_status(m);
   hapf::py_bind::bind_grid(m);
   hapf::py_bind::bind_distance_transform(m);
   hapf::py_bind::bind_fields(m);

@@ -1,7 +1,8 @@
 #include "hapf/apf_planner.hpp"
 
+#include "hapf/budget.hpp"
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -61,41 +62,6 @@ bool is_free(FieldView distance, const Point& p) {
 
 }  // namespace
 
-const char* to_string(ApfStatus status) {
-  switch (status) {
-    case ApfStatus::REACHED: return "REACHED";
-    case ApfStatus::LOCAL_MINIMUM: return "LOCAL_MINIMUM";
-    case ApfStatus::OSCILLATION: return "OSCILLATION";
-    case ApfStatus::COLLISION: return "COLLISION";
-    case ApfStatus::MAX_ITERATIONS: return "MAX_ITERATIONS";
-    case ApfStatus::START_BLOCKED: return "START_BLOCKED";
-    case ApfStatus::TIME_LIMIT: return "TIME_LIMIT";
-  }
-  return "UNKNOWN";
-}
-
-const char* to_string(GradientSampling sampling) {
-  return sampling == GradientSampling::NEAREST ? "NEAREST" : "BILINEAR";
-}
-
-void ApfParams::validate() const {
-  if (!(std::isfinite(step) && step > 0.0)) throw_invalid("step", "finite and > 0", step);
-  if (max_iterations < 0) throw_invalid("max_iterations", ">= 0", max_iterations);
-  if (!(std::isfinite(goal_tolerance) && goal_tolerance >= 0.0)) {
-    throw_invalid("goal_tolerance", "finite and >= 0", goal_tolerance);
-  }
-  if (!(std::isfinite(gradient_tolerance) && gradient_tolerance >= 0.0)) {
-    throw_invalid("gradient_tolerance", "finite and >= 0", gradient_tolerance);
-  }
-  if (oscillation_window < 1) throw_invalid("oscillation_window", ">= 1", oscillation_window);
-  if (!(std::isfinite(oscillation_radius) && oscillation_radius >= 0.0)) {
-    throw_invalid("oscillation_radius", "finite and >= 0", oscillation_radius);
-  }
-  if (!(std::isfinite(time_limit) && time_limit >= 0.0)) {
-    throw_invalid("time_limit", "finite and >= 0 (0: no limit)", time_limit);
-  }
-}
-
 ApfResult plan_apf(const Fields& fields, const Cell& start, const Cell& goal,
                    const ApfParams& params) {
   params.validate();
@@ -107,43 +73,39 @@ ApfResult plan_apf(const Fields& fields, const Cell& start, const Cell& goal,
   const Point target(static_cast<double>(goal.row), static_cast<double>(goal.col));
   std::vector<Point> route{Point(static_cast<double>(start.row), static_cast<double>(start.col))};
   ApfResult result;
-  result.status = ApfStatus::MAX_ITERATIONS;
+  std::int64_t iterations = 0;
 
   if (!is_free(fields.distance, route.back())) {
-    result.status = ApfStatus::START_BLOCKED;
+    result.status = PlanStatus::START_BLOCKED;
   } else {
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(params.time_limit));
-    // Algorithm 1, lines 10-14: while not at the goal and within max_iterations, step down -grad U.
+    const Budget budget = Budget::steps(params.max_iterations, params.time_limit);
+    // Algorithm 1, lines 10-14: while not at the goal and within budget, step down -grad U.
     for (;;) {
       const Point current = route.back();
       // Step 1: the goal test comes first, so a start inside the tolerance takes no step.
       if ((current - target).norm() <= params.goal_tolerance) {
-        result.status = ApfStatus::REACHED;
+        result.status = PlanStatus::REACHED;
         break;
       }
-      if (result.iterations >= params.max_iterations) break;  // MAX_ITERATIONS
-      if (params.time_limit > 0.0 && (result.iterations & 63) == 0 &&
-          std::chrono::steady_clock::now() > deadline) {
-        result.status = ApfStatus::TIME_LIMIT;
+      if (const auto spent = budget.exhausted(iterations)) {  // MAX_ITERATIONS or TIME_LIMIT
+        result.status = *spent;
         break;
       }
       // Step 2: the descent direction at the current position.
       const Point g = descent_direction(fields, current, params.sampling);
       const double norm = g.norm();
       if (norm <= params.gradient_tolerance) {
-        result.status = ApfStatus::LOCAL_MINIMUM;
+        result.status = PlanStatus::LOCAL_MINIMUM;
         break;
       }
       // Step 3: a step of fixed length along the normalised direction (UpdatePosition).
       const Point next = current + params.step * g / norm;
       if (!is_free(fields.distance, next)) {
-        result.status = ApfStatus::COLLISION;
+        result.status = PlanStatus::COLLISION;
         break;
       }
       route.push_back(next);
-      ++result.iterations;
+      ++iterations;
       // Step 4: trapped in place? The window's oldest point must have been left behind.
       // Why this test: on a grid, descent around a minimum does not stop; it cycles
       // between a few cells, so a vanishing gradient alone would let it run to max_iterations.
@@ -155,13 +117,14 @@ ApfResult plan_apf(const Fields& fields, const Cell& start, const Cell& goal,
           stayed = (route[i] - anchor).norm() <= params.oscillation_radius;
         }
         if (stayed) {
-          result.status = ApfStatus::OSCILLATION;
+          result.status = PlanStatus::OSCILLATION;
           break;
         }
       }
     }
   }
 
+  result.iterations = iterations;
   result.path.resize(static_cast<Index>(route.size()), 2);
   for (size_t i = 0; i < route.size(); ++i) result.path.row(static_cast<Index>(i)) = route[i];
   result.stop_point = route.back();

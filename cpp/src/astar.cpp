@@ -1,108 +1,50 @@
 #include "hapf/astar.hpp"
 
+#include "hapf/budget.hpp"
 #include "hapf/distance_transform.hpp"
 #include "hapf/memory.hpp"
 #include "hapf/open_list.hpp"
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <algorithm>
-#include <sstream>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 namespace hapf {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kSqrt2 = 1.41421356237309504880;
-
-constexpr int kMoveCount = 8;
 
 }  // namespace
 
-const char* to_string(AStarStatus status) {
-  switch (status) {
-    case AStarStatus::REACHED: return "REACHED";
-    case AStarStatus::NO_PATH: return "NO_PATH";
-    case AStarStatus::START_BLOCKED: return "START_BLOCKED";
-    case AStarStatus::GOAL_BLOCKED: return "GOAL_BLOCKED";
-    case AStarStatus::EXPANSION_LIMIT: return "EXPANSION_LIMIT";
-    case AStarStatus::TIME_LIMIT: return "TIME_LIMIT";
-  }
-  return "UNKNOWN";
-}
-
-const char* to_string(CostModel model) {
-  switch (model) {
-    case CostModel::ADDITIVE: return "additive";
-    case CostModel::LENGTH_WEIGHTED: return "length_weighted";
-    case CostModel::TRAPEZOID: return "trapezoid";
-  }
-  return "unknown";
-}
-
-CostModel cost_model_from_string(const std::string& name) {
-  for (CostModel m : {CostModel::ADDITIVE, CostModel::LENGTH_WEIGHTED, CostModel::TRAPEZOID}) {
-    if (name == to_string(m)) return m;
-  }
-  throw std::invalid_argument("cost_model must be 'additive', 'length_weighted' or 'trapezoid', got '" +
-                              name + "'");
-}
-
-void AStarParams::validate() const {
-  if (!(std::isfinite(potential_weight) && potential_weight >= 0.0)) {
-    throw_invalid("potential_weight", "finite and >= 0", potential_weight);
-  }
-  if (connectivity != 4 && connectivity != 8) throw_invalid("connectivity", "4 or 8", connectivity);
-  if (!(std::isfinite(heuristic_weight) && heuristic_weight >= 1.0)) {
-    throw_invalid("heuristic_weight", "finite and >= 1", heuristic_weight);
-  }
-  if (max_expansions < 0) throw_invalid("max_expansions", ">= 0 (0: no limit)", static_cast<double>(max_expansions));
-  if (!(std::isfinite(time_limit) && time_limit >= 0.0)) {
-    throw_invalid("time_limit", "finite and >= 0 (0: no limit)", time_limit);
-  }
+CheckedPotential AStarPlanner::checked(OccupancyMap occupancy, FieldMap potential,
+                                       const AStarParams& params) {
+  // The parameters and the map first, so that their errors come before the O(N) check.
+  params.validate();
+  require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
+  return CheckedPotential::check(occupancy, potential);
 }
 
 AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params,
-                           std::optional<FieldMap> distance, bool check_potential)
+                           std::optional<FieldMap> distance)
+    : AStarPlanner(occupancy, checked(occupancy, potential, params), params, distance) {}
+
+AStarPlanner::AStarPlanner(OccupancyMap occupancy, CheckedPotential potential,
+                           const AStarParams& params, std::optional<FieldMap> distance)
     : occupancy_(occupancy),
-      potential_(potential),
+      potential_(potential.view()),
       distance_view_(distance),
       params_(params),
       rows_(occupancy.rows()),
       cols_(occupancy.cols()) {
   params_.validate();
   require_non_empty(rows_, cols_, "occupancy");
-  if (potential.rows() != rows_ || potential.cols() != cols_) {
-    throw std::invalid_argument("potential shape (" + std::to_string(potential.rows()) + ", " +
-                                std::to_string(potential.cols()) + ") differs from occupancy shape (" +
-                                std::to_string(rows_) + ", " + std::to_string(cols_) + ")");
+  if (potential_.rows() != rows_ || potential_.cols() != cols_) {
+    throw std::invalid_argument("potential shape differs from occupancy shape");
   }
   if (distance && (distance->rows() != rows_ || distance->cols() != cols_)) {
     throw std::invalid_argument("distance shape differs from occupancy shape");
-  }
-  // The heuristic is admissible only if no free cell lowers the cost of a step below
-  // its length, so the potential is checked once here rather than trusted: a
-  // branch-free pass over the rows, then a search for the culprit only if one failed.
-  const auto bad = [&](Index r) {
-    return ((occupancy_.row(r) == 0) &&
-            !((potential_.row(r) >= 0.0) && (potential_.row(r) < kInf)))
-        .any();
-  };
-  for (Index r = 0; check_potential && r < rows_; ++r) {
-    if (!bad(r)) continue;
-    for (Index c = 0; c < cols_; ++c) {
-      const double u = potential_(r, c);
-      if (occupancy_(r, c) == 0 && !(std::isfinite(u) && u >= 0.0)) {
-        std::ostringstream msg;
-        msg << "potential must be finite and >= 0 on free cells, got " << u << " at (" << r
-            << ", " << c << ")";
-        throw std::invalid_argument(msg.str());
-      }
-    }
   }
   // Open-list entries hold 32-bit cell indices.
   if (rows_ * cols_ > static_cast<Index>(std::numeric_limits<std::uint32_t>::max())) {
@@ -132,46 +74,17 @@ FieldView AStarPlanner::distance() {
   return distance_owned_;
 }
 
-double AStarPlanner::heuristic(const Heuristic& h, Index row, Index col, const Cell& goal) {
-  const double dr = std::fabs(static_cast<double>(row - goal.row));
-  const double dc = std::fabs(static_cast<double>(col - goal.col));
-  double estimate = 0.0;
-  if (h.connectivity == 4) {
-    estimate = dr + dc;
-  } else {
-    const double lo = std::min(dr, dc);
-    estimate = (std::max(dr, dc) - lo) + kSqrt2 * lo;
-  }
-  if (h.cubic > 0.0) {
-    const double x = std::max(0.0, std::sqrt(dr * dr + dc * dc) - kSqrt2);
-    estimate += h.cubic * x * x * x;
-  }
-  return h.weight * estimate;
-}
-
-const AStarPlanner::Move* AStarPlanner::kMoves() {
-  // Straight moves first: a 4-connected search uses the first four.
-  static constexpr Move moves[kMoveCount] = {{-1, 0, 1.0},    {1, 0, 1.0},      {0, -1, 1.0},
-                                             {0, 1, 1.0},     {-1, -1, kSqrt2}, {-1, 1, kSqrt2},
-                                             {1, -1, kSqrt2}, {1, 1, kSqrt2}};
-  return moves;
-}
-
 template <CostModel Model, typename OpenListType>
-AStarStatus AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal, const Heuristic& h,
-                          double lambda, std::uint32_t open_mark, AStarResult& result) {
+AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start_id, Index goal_id,
+                                             const BoundHeuristic& h, std::uint32_t open_mark) {
   const std::uint32_t closed_mark = open_mark + 1;
-  const Move* moves = kMoves();
-  const int move_count = params_.connectivity;
-  const bool corner_cutting = params_.corner_cutting;
-  const std::uint8_t* occ = occupancy_.data();
+  const double lambda = params_.potential_weight;
   const double* pot = potential_.data();
   // The state in locals: stores through them cannot change them, so the compiler keeps
   // them in registers instead of reloading the members after every store.
   double* g_at = g_.get();
   std::uint8_t* from_at = from_.get();
   std::uint32_t* stamp_at = stamp_.get();
-  const Index rows = rows_;
   const Index cols = cols_;
   OpenListType open;
   open.reserve(1024);
@@ -180,12 +93,9 @@ AStarStatus AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal
   };
   g_at[start_id] = 0.0;
   stamp_at[start_id] = open_mark;
-  push(heuristic(h, start_id / cols, start_id % cols, goal), 0.0, start_id);
-  const std::int64_t max_expansions = params_.max_expansions;
-  const bool timed = params_.time_limit > 0.0;
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(timed ? params_.time_limit : 0.0));
+  push(h(start_id / cols, start_id % cols), 0.0, start_id);
+  const Budget budget = Budget::expansions(params_.max_expansions, params_.time_limit);
+  std::int64_t expansions = 0;
 
   // Algorithm 2, lines 6-15.
   while (!open.empty()) {
@@ -198,75 +108,47 @@ AStarStatus AStarPlanner::search(Index start_id, Index goal_id, const Cell& goal
     // Step 2: the goal popped is optimal (consistent heuristic).
     if (cur == goal_id) {
       stamp_at[cur] = closed_mark;
-      ++result.expansions;
-      return AStarStatus::REACHED;
+      return {PlanStatus::REACHED, expansions + 1};
     }
-    // Bounded work: the limits are checked before an expansion; the clock only every
-    // 1024 expansions, so that it costs nothing measurable.
-    if (max_expansions > 0 && result.expansions >= max_expansions) return AStarStatus::EXPANSION_LIMIT;
-    if (timed && (result.expansions & 1023) == 0 && std::chrono::steady_clock::now() > deadline) {
-      return AStarStatus::TIME_LIMIT;
-    }
+    // Bounded work: the budget is checked before an expansion.
+    if (const auto spent = budget.exhausted(expansions)) return {*spent, expansions};
     stamp_at[cur] = closed_mark;
-    ++result.expansions;
-    // Step 3: relax every allowed neighbour with the model's edge cost.
+    ++expansions;
+    // Step 3: relax every neighbour the graph allows, with the model's edge cost.
     // A 32-bit division: the cell index fits (checked at construction), and it is
     // several times cheaper than a 64-bit one.
     const Index r = cur32 / static_cast<std::uint32_t>(cols);
     const Index c = cur - r * cols;
-    // Only border cells need bounds checks on their neighbours.
-    const bool inner = r > 0 && c > 0 && r + 1 < rows && c + 1 < cols;
     const double u_here = pot[cur];
     const double g_here = g_at[cur];
-    for (int k = 0; k < move_count; ++k) {
-      const Move& m = moves[k];
-      const Index nr = r + m.dr;
-      const Index nc = c + m.dc;
-      if (!inner && (nr < 0 || nr >= rows || nc < 0 || nc >= cols)) continue;
-      const Index next = cur + m.dr * cols + m.dc;
-      if (occ[next] != 0) continue;
-      // No corner cutting (the MovingAI rule): both cells the diagonal passes must be free.
-      if (k >= 4 && !corner_cutting && (occ[cur + m.dr * cols] != 0 || occ[cur + m.dc] != 0)) {
-        continue;
-      }
+    graph.for_each_successor(cur, r, c, [&](int k, Index next, Index nr, Index nc) {
       const std::uint32_t mark = stamp_at[next];
-      if (mark == closed_mark) continue;
-      const double u_next = pot[next];
-      double step_cost;
-      if constexpr (Model == CostModel::ADDITIVE) {
-        step_cost = m.length + lambda * u_next;
-      } else if constexpr (Model == CostModel::LENGTH_WEIGHTED) {
-        step_cost = m.length * (1.0 + lambda * u_next);
-      } else {
-        step_cost = m.length * (1.0 + lambda * 0.5 * (u_here + u_next));
-      }
-      const double tentative = g_here + step_cost;
+      if (mark == closed_mark) return;
+      const double tentative = g_here + edge_cost<Model>(kMoves[k].length, lambda, u_here, pot[next]);
       if (mark != open_mark || tentative < g_at[next]) {
         stamp_at[next] = open_mark;
         g_at[next] = tentative;
         from_at[next] = static_cast<std::uint8_t>(k);
-        push(tentative + heuristic(h, nr, nc, goal), tentative, next);
+        push(tentative + h(nr, nc), tentative, next);
       }
-    }
+    });
   }
-  return AStarStatus::NO_PATH;
+  return {PlanStatus::NO_PATH, expansions};
 }
 
-AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attractive_gain) {
+AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuristic& heuristic) {
   require_in_bounds(rows_, cols_, start, "start");
   require_in_bounds(rows_, cols_, goal, "goal");
-  if (!(std::isfinite(attractive_gain) && attractive_gain >= 0.0)) {
-    throw_invalid("attractive_gain", "finite and >= 0", attractive_gain);
-  }
   AStarResult result;
   result.cost = kInf;
   result.length = kInf;
+  result.expansions = 0;
   if (occupancy_(start.row, start.col) != 0) {
-    result.status = AStarStatus::START_BLOCKED;
+    result.status = PlanStatus::START_BLOCKED;
     return result;
   }
   if (occupancy_(goal.row, goal.col) != 0) {
-    result.status = AStarStatus::GOAL_BLOCKED;
+    result.status = PlanStatus::GOAL_BLOCKED;
     return result;
   }
 
@@ -277,35 +159,20 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attra
   }
   const std::uint32_t open_mark = 2 * generation_;
   const std::uint32_t closed_mark = open_mark + 1;
-  const double lambda = params_.potential_weight;
-  const CostModel model = params_.cost_model;
-  const double cubic_divisor = model == CostModel::ADDITIVE ? 6.0 * kSqrt2 : 6.0;
-  const Heuristic h{params_.heuristic_weight, lambda * attractive_gain / cubic_divisor,
-                    params_.connectivity};
-  const Index start_id = start.row * cols_ + start.col;
-  const Index goal_id = goal.row * cols_ + goal.col;
+  const GridGraph graph(occupancy_, params_.connectivity, params_.corner_cutting);
+  const BoundHeuristic h(heuristic, goal, params_.connectivity, params_.cost_model,
+                         params_.potential_weight, params_.heuristic_weight);
+  const Index start_id = graph.id(start);
+  const Index goal_id = graph.id(goal);
 
-  // The radix heap needs f never to decrease along the search: true of every
-  // heuristic here at weight 1 (consistent), not of a weighted one.
-  const auto run = [&](auto model_tag) {
+  // The radix heap needs f never to decrease along the search: true of a consistent
+  // heuristic, not of a weighted one.
+  const SearchEnd end = with_cost_model(params_.cost_model, [&](auto model_tag) {
     constexpr CostModel kModel = decltype(model_tag)::value;
-    if (h.weight == 1.0) {
-      return search<kModel, RadixHeap>(start_id, goal_id, goal, h, lambda, open_mark, result);
-    }
-    return search<kModel, FourAryHeap>(start_id, goal_id, goal, h, lambda, open_mark, result);
-  };
-  AStarStatus status = AStarStatus::NO_PATH;
-  switch (model) {
-    case CostModel::ADDITIVE:
-      status = run(std::integral_constant<CostModel, CostModel::ADDITIVE>{});
-      break;
-    case CostModel::LENGTH_WEIGHTED:
-      status = run(std::integral_constant<CostModel, CostModel::LENGTH_WEIGHTED>{});
-      break;
-    case CostModel::TRAPEZOID:
-      status = run(std::integral_constant<CostModel, CostModel::TRAPEZOID>{});
-      break;
-  }
+    if (h.consistent()) return search<kModel, RadixHeap>(graph, start_id, goal_id, h, open_mark);
+    return search<kModel, FourAryHeap>(graph, start_id, goal_id, h, open_mark);
+  });
+  result.expansions = end.expansions;
 
   if (params_.record_expanded) {
     result.expanded.resize(rows_, cols_);
@@ -313,16 +180,16 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attra
       result.expanded.data()[i] = stamp_[i] == closed_mark ? 1 : 0;
     }
   }
-  if (status != AStarStatus::REACHED) {
-    result.status = status;
+  if (end.status != PlanStatus::REACHED) {
+    result.status = end.status;
     return result;
   }
 
   // Step 4: walk the recorded moves back from the goal.
-  result.status = AStarStatus::REACHED;
+  result.status = PlanStatus::REACHED;
   result.cost = g_[goal_id];
   const auto previous = [&](Index v) {
-    const Move& m = kMoves()[from_[v]];
+    const Move& m = kMoves[from_[v]];
     return v - m.dr * cols_ - m.dc;
   };
   Index count = 1;
@@ -335,7 +202,7 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attra
     result.path(i, 0) = v / cols_;
     result.path(i, 1) = v % cols_;
     if (v == start_id) break;
-    (from_[v] >= 4) ? ++diagonal : ++straight;
+    is_diagonal(from_[v]) ? ++diagonal : ++straight;
   }
   // Counted, not summed, so the length is exactly a + b sqrt 2.
   result.length = static_cast<double>(straight) + kSqrt2 * static_cast<double>(diagonal);
@@ -346,12 +213,12 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, double attra
 }
 
 AStarResult plan_astar(OccupancyView occupancy, FieldView potential, const Cell& start,
-                       const Cell& goal, const AStarParams& params, double attractive_gain) {
+                       const Cell& goal, const AStarParams& params, const Heuristic& heuristic) {
   OccupancyArray occ_storage;
   FieldArray pot_storage;
   AStarPlanner planner(packed_view(occupancy, occ_storage), packed_view(potential, pot_storage),
                        params);
-  return planner.plan(start, goal, attractive_gain);
+  return planner.plan(start, goal, heuristic);
 }
 
 }  // namespace hapf

@@ -15,10 +15,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-void require(bool ok, const char* name, const char* rule, double value) {
-  if (!ok) throw_invalid(name, rule, value);
-}
-
 }  // namespace
 
 FieldParams FieldParams::paper_table1() {
@@ -43,19 +39,6 @@ FieldParams FieldParams::paper_table2() {
   p.distance_scale = 1.0;
   p.distance_offset = 0.0;
   return p;
-}
-
-void FieldParams::validate() const {
-  // Written as !(x >= 0) etc. so that NaN fails every check.
-  require(std::isfinite(attractive_gain) && attractive_gain >= 0.0, "attractive_gain",
-          "finite and >= 0", attractive_gain);
-  require(std::isfinite(repulsive_gain) && repulsive_gain >= 0.0, "repulsive_gain",
-          "finite and >= 0", repulsive_gain);
-  require(influence_distance > 0.0, "influence_distance", "> 0 (or +inf)", influence_distance);
-  require(std::isfinite(distance_scale) && distance_scale > 0.0, "distance_scale",
-          "finite and > 0", distance_scale);
-  require(std::isfinite(distance_offset) && distance_offset >= 0.0, "distance_offset",
-          "finite and >= 0", distance_offset);
 }
 
 double repulsive_potential(double distance, const FieldParams& params) {

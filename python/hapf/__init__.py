@@ -11,17 +11,16 @@ from __future__ import annotations
 from hapf_cpp import (
     ApfParams,
     ApfResult,
-    ApfStatus,
     AStarParams,
     AStarPlanner,
     AStarResult,
-    AStarStatus,
     FieldParams,
     Fields,
     GridMap,
     HybridResult,
     PaperMap,
     PathMetrics,
+    PlanStatus,
     compute_fields,
     distance_transform,
     get_memory_limit,
@@ -38,6 +37,9 @@ from hapf_cpp import (
 )
 from hapf_cpp import __version__ as __version__
 
+#: The names the statuses had before one PlanStatus served every planner: the same enum.
+AStarStatus = ApfStatus = PlanStatus
+
 __all__ = [
     "AStarParams",
     "AStarPlanner",
@@ -52,6 +54,7 @@ __all__ = [
     "HybridResult",
     "PaperMap",
     "PathMetrics",
+    "PlanStatus",
     "compute_fields",
     "distance_transform",
     "get_memory_limit",

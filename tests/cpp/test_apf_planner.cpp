@@ -21,7 +21,7 @@ TEST(Apf, StraightLineReachesTheGoal) {
   // at col 8, within the tolerance of 2, after 8 steps.
   const Fields f = compute_fields(OccupancyArray::Zero(1, 11), {0, 10}, attraction_only());
   const ApfResult r = plan_apf(f, {0, 0}, {0, 10});
-  EXPECT_EQ(r.status, ApfStatus::REACHED);
+  EXPECT_EQ(r.status, PlanStatus::REACHED);
   EXPECT_EQ(r.iterations, 8);
   ASSERT_EQ(r.path.rows(), 9);
   for (Index i = 0; i < 9; ++i) {
@@ -36,7 +36,7 @@ TEST(Apf, StraightLineReachesTheGoal) {
 TEST(Apf, StartWithinToleranceTakesNoStep) {
   const Fields f = compute_fields(OccupancyArray::Zero(3, 3), {1, 1}, attraction_only());
   const ApfResult r = plan_apf(f, {0, 0}, {1, 1});
-  EXPECT_EQ(r.status, ApfStatus::REACHED);
+  EXPECT_EQ(r.status, PlanStatus::REACHED);
   EXPECT_EQ(r.iterations, 0);
   EXPECT_EQ(r.path.rows(), 1);
 }
@@ -50,10 +50,10 @@ TEST(Apf, EveryFailureStatus) {
   FieldParams no_barrier = attraction_only();
   no_barrier.distance_offset = 1.0;
   const Fields f = compute_fields(occ, {0, 10}, no_barrier);
-  EXPECT_EQ(plan_apf(f, {0, 5}, {0, 10}).status, ApfStatus::START_BLOCKED);
+  EXPECT_EQ(plan_apf(f, {0, 5}, {0, 10}).status, PlanStatus::START_BLOCKED);
   // COLLISION: no repulsion, so the descent runs into the obstacle at col 5.
   const ApfResult hit = plan_apf(f, {0, 0}, {0, 10});
-  EXPECT_EQ(hit.status, ApfStatus::COLLISION);
+  EXPECT_EQ(hit.status, PlanStatus::COLLISION);
   EXPECT_EQ(hit.iterations, 4);
   EXPECT_DOUBLE_EQ(hit.stop_point(1), 4.0);
   // MAX_ITERATIONS.
@@ -61,12 +61,12 @@ TEST(Apf, EveryFailureStatus) {
   few.max_iterations = 3;
   const ApfResult cut = plan_apf(compute_fields(OccupancyArray::Zero(1, 11), {0, 10}, attraction_only()),
                                  {0, 0}, {0, 10}, few);
-  EXPECT_EQ(cut.status, ApfStatus::MAX_ITERATIONS);
+  EXPECT_EQ(cut.status, PlanStatus::MAX_ITERATIONS);
   EXPECT_EQ(cut.iterations, 3);
   // LOCAL_MINIMUM: no attraction and no obstacle, so the gradient is zero everywhere.
   const ApfResult flat =
       plan_apf(compute_fields(OccupancyArray::Zero(4, 4), {3, 3}, attraction_only(0.0)), {0, 0}, {3, 3});
-  EXPECT_EQ(flat.status, ApfStatus::LOCAL_MINIMUM);
+  EXPECT_EQ(flat.status, PlanStatus::LOCAL_MINIMUM);
   EXPECT_EQ(flat.iterations, 0);
 }
 
@@ -81,7 +81,7 @@ TEST(Apf, WallInOneDimensionIsATrapNotARunToMaxIterations) {
   p.influence_distance = 8.0;
   const Fields f = compute_fields(occ, {0, 30}, p);
   const ApfResult r = plan_apf(f, {0, 0}, {0, 30});
-  EXPECT_TRUE(r.status == ApfStatus::OSCILLATION || r.status == ApfStatus::LOCAL_MINIMUM)
+  EXPECT_TRUE(r.status == PlanStatus::OSCILLATION || r.status == PlanStatus::LOCAL_MINIMUM)
       << to_string(r.status);
   EXPECT_LT(r.iterations, 60);
   EXPECT_LT(r.stop_point(1), 20.0);
@@ -94,9 +94,9 @@ TEST(Apf, PaperMapsWithTable1) {
     const ApfResult r = plan_apf(f, m.start, m.goal);
     SCOPED_TRACE(n);
     if (n == 1) {
-      EXPECT_EQ(r.status, ApfStatus::REACHED);
+      EXPECT_EQ(r.status, PlanStatus::REACHED);
     } else {
-      EXPECT_TRUE(r.status == ApfStatus::OSCILLATION || r.status == ApfStatus::LOCAL_MINIMUM)
+      EXPECT_TRUE(r.status == PlanStatus::OSCILLATION || r.status == PlanStatus::LOCAL_MINIMUM)
           << to_string(r.status);
       EXPECT_LT(r.iterations, 1000);
     }
@@ -109,7 +109,7 @@ TEST(Apf, BilinearSamplingAlsoReachesOnMap1) {
   const Fields f = compute_fields(m.grid.occupancy(), m.goal, FieldParams::paper_table1());
   ApfParams p;
   p.sampling = GradientSampling::BILINEAR;
-  EXPECT_EQ(plan_apf(f, m.start, m.goal, p).status, ApfStatus::REACHED);
+  EXPECT_EQ(plan_apf(f, m.start, m.goal, p).status, PlanStatus::REACHED);
 }
 
 TEST(Apf, InvalidInputThrows) {

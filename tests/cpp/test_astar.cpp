@@ -61,7 +61,7 @@ TEST(AStar, DiagonalOnAnEmptyGrid) {
   const OccupancyArray occ = OccupancyArray::Zero(3, 3);
   const FieldArray u = FieldArray::Zero(3, 3);
   const AStarResult r = plan_astar(occ, u, {0, 0}, {2, 2}, params(CostModel::LENGTH_WEIGHTED, 0));
-  ASSERT_EQ(r.status, AStarStatus::REACHED);
+  ASSERT_EQ(r.status, PlanStatus::REACHED);
   EXPECT_DOUBLE_EQ(r.cost, 2 * kSqrt2);
   EXPECT_DOUBLE_EQ(r.length, 2 * kSqrt2);
   ASSERT_EQ(r.path.rows(), 3);
@@ -88,7 +88,7 @@ TEST(AStar, HandComputedCostModels) {
   const OccupancyArray open = OccupancyArray::Zero(3, 3);
   const AStarResult r = plan_astar(open, v, {2, 0}, {0, 0}, params(CostModel::ADDITIVE));
   EXPECT_DOUBLE_EQ(r.cost, dijkstra(open, v, {2, 0}, {0, 0}, params(CostModel::ADDITIVE)));
-  EXPECT_EQ(r.status, AStarStatus::REACHED);
+  EXPECT_EQ(r.status, PlanStatus::REACHED);
 }
 
 TEST(AStar, CornerCuttingRule) {
@@ -97,10 +97,10 @@ TEST(AStar, CornerCuttingRule) {
   occ(1, 0) = 1;
   const FieldArray u = FieldArray::Zero(2, 2);
   AStarParams p = params(CostModel::LENGTH_WEIGHTED, 0);
-  EXPECT_EQ(plan_astar(occ, u, {0, 0}, {1, 1}, p).status, AStarStatus::NO_PATH);
+  EXPECT_EQ(plan_astar(occ, u, {0, 0}, {1, 1}, p).status, PlanStatus::NO_PATH);
   p.corner_cutting = true;
   const AStarResult cut = plan_astar(occ, u, {0, 0}, {1, 1}, p);
-  EXPECT_EQ(cut.status, AStarStatus::REACHED);
+  EXPECT_EQ(cut.status, PlanStatus::REACHED);
   EXPECT_DOUBLE_EQ(cut.cost, kSqrt2);
   // One blocked neighbour is enough to forbid the diagonal without corner cutting.
   OccupancyArray one = OccupancyArray::Zero(2, 2);
@@ -121,14 +121,14 @@ TEST(AStar, StatusesAndStartEqualsGoal) {
   occ(1, 0) = occ(1, 1) = occ(1, 2) = 1;
   occ(0, 0) = 1;
   const FieldArray u = FieldArray::Zero(3, 3);
-  EXPECT_EQ(plan_astar(occ, u, {0, 0}, {2, 2}).status, AStarStatus::START_BLOCKED);
-  EXPECT_EQ(plan_astar(occ, u, {2, 2}, {1, 1}).status, AStarStatus::GOAL_BLOCKED);
+  EXPECT_EQ(plan_astar(occ, u, {0, 0}, {2, 2}).status, PlanStatus::START_BLOCKED);
+  EXPECT_EQ(plan_astar(occ, u, {2, 2}, {1, 1}).status, PlanStatus::GOAL_BLOCKED);
   const AStarResult none = plan_astar(occ, u, {0, 2}, {2, 2});
-  EXPECT_EQ(none.status, AStarStatus::NO_PATH);
+  EXPECT_EQ(none.status, PlanStatus::NO_PATH);
   EXPECT_EQ(none.cost, kInf);
   EXPECT_EQ(none.path.rows(), 0);
   const AStarResult same = plan_astar(occ, u, {2, 1}, {2, 1});
-  EXPECT_EQ(same.status, AStarStatus::REACHED);
+  EXPECT_EQ(same.status, PlanStatus::REACHED);
   EXPECT_EQ(same.cost, 0.0);
   EXPECT_EQ(same.path.rows(), 1);
   EXPECT_THROW(plan_astar(occ, u, {3, 0}, {0, 0}), std::out_of_range);
@@ -156,8 +156,8 @@ TEST(AStar, PotentialAndParametersAreValidated) {
   p = {};
   p.heuristic_weight = 0.5;
   EXPECT_THROW(p.validate(), std::invalid_argument);
-  EXPECT_EQ(cost_model_from_string("trapezoid"), CostModel::TRAPEZOID);
-  EXPECT_THROW(cost_model_from_string("euclid"), std::invalid_argument);
+  EXPECT_EQ(from_string<CostModel>("trapezoid"), CostModel::TRAPEZOID);
+  EXPECT_THROW(from_string<CostModel>("euclid"), std::invalid_argument);
 }
 
 TEST(AStar, RandomMapsMatchDijkstraAndPlannerReuse) {
@@ -186,9 +186,9 @@ TEST(AStar, RandomMapsMatchDijkstraAndPlannerReuse) {
       const double want = dijkstra(occ, u, s, t, p);
       SCOPED_TRACE(testing::Message() << "trial " << trial << " query " << q);
       if (std::isinf(want)) {
-        EXPECT_EQ(r.status, AStarStatus::NO_PATH);
+        EXPECT_EQ(r.status, PlanStatus::NO_PATH);
       } else {
-        ASSERT_EQ(r.status, AStarStatus::REACHED);
+        ASSERT_EQ(r.status, PlanStatus::REACHED);
         EXPECT_NEAR(r.cost, want, 1e-9 * std::max(1.0, want));
       }
       EXPECT_EQ(r.expanded.cast<Index>().sum(), r.expansions);
@@ -210,10 +210,10 @@ TEST(AStar, WeightedHeuristicIsBounded) {
   const FieldArray u = FieldArray::Zero(40, 40);
   AStarParams p = params(CostModel::LENGTH_WEIGHTED, 0);
   const AStarResult optimal = plan_astar(occ, u, {0, 0}, {39, 39}, p);
-  ASSERT_EQ(optimal.status, AStarStatus::REACHED);  // the seeded map has a path
+  ASSERT_EQ(optimal.status, PlanStatus::REACHED);  // the seeded map has a path
   p.heuristic_weight = 2.0;
   const AStarResult weighted = plan_astar(occ, u, {0, 0}, {39, 39}, p);
-  ASSERT_EQ(weighted.status, AStarStatus::REACHED);
+  ASSERT_EQ(weighted.status, PlanStatus::REACHED);
   EXPECT_GE(weighted.cost, optimal.cost - 1e-12);
   EXPECT_LE(weighted.cost, 2.0 * optimal.cost + 1e-12);
 }
@@ -236,7 +236,7 @@ TEST(AStar, RadixAndFourAryOpenListsFindTheSameOptimum) {
       p.heuristic_weight = 1.0 + 1e-12;
       const AStarResult heap = plan_astar(occ, u, {0, 0}, {47, 63}, p);
       ASSERT_EQ(radix.status, heap.status) << trial;
-      if (radix.status == AStarStatus::REACHED) {
+      if (radix.status == PlanStatus::REACHED) {
         EXPECT_NEAR(radix.cost, heap.cost, 1e-9 * radix.cost) << trial << " " << to_string(model);
       }
     }
@@ -249,11 +249,11 @@ TEST(AStar, BoundedWork) {
   AStarParams p;
   p.max_expansions = 5;
   const AStarResult capped = plan_astar(occ, u, {0, 0}, {49, 49}, p);
-  EXPECT_EQ(capped.status, AStarStatus::EXPANSION_LIMIT);
+  EXPECT_EQ(capped.status, PlanStatus::EXPANSION_LIMIT);
   EXPECT_EQ(capped.expansions, 5);
   p = {};
   p.time_limit = 1e-9;
-  EXPECT_EQ(plan_astar(occ, u, {0, 0}, {49, 49}, p).status, AStarStatus::TIME_LIMIT);
+  EXPECT_EQ(plan_astar(occ, u, {0, 0}, {49, 49}, p).status, PlanStatus::TIME_LIMIT);
   p = {};
   p.max_expansions = -1;
   EXPECT_THROW(p.validate(), std::invalid_argument);

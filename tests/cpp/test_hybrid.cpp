@@ -21,14 +21,14 @@ TEST(Hybrid, ReachesBothPaperMapsUnderEveryModel) {
                                            FieldParams::paper_table2(), p, pot);
         SCOPED_TRACE(testing::Message() << "map " << n << " " << to_string(model) << " "
                                         << to_string(pot));
-        ASSERT_EQ(r.search.status, AStarStatus::REACHED);
-        EXPECT_TRUE(r.search.metrics.collision_free);
-        EXPECT_EQ(r.search.path(0, 0), m.start.row);
-        EXPECT_EQ(r.search.path(r.search.path.rows() - 1, 1), m.goal.col);
+        ASSERT_EQ(r.status, PlanStatus::REACHED);
+        EXPECT_TRUE(r.metrics.collision_free);
+        EXPECT_EQ(r.path(0, 0), m.start.row);
+        EXPECT_EQ(r.path(r.path.rows() - 1, 1), m.goal.col);
         // 8-connected: consecutive cells are neighbours.
-        for (Index i = 1; i < r.search.path.rows(); ++i) {
-          EXPECT_LE(std::abs(r.search.path(i, 0) - r.search.path(i - 1, 0)), 1);
-          EXPECT_LE(std::abs(r.search.path(i, 1) - r.search.path(i - 1, 1)), 1);
+        for (Index i = 1; i < r.path.rows(); ++i) {
+          EXPECT_LE(std::abs(r.path(i, 0) - r.path(i - 1, 0)), 1);
+          EXPECT_LE(std::abs(r.path(i, 1) - r.path(i - 1, 1)), 1);
         }
       }
     }
@@ -36,8 +36,8 @@ TEST(Hybrid, ReachesBothPaperMapsUnderEveryModel) {
 }
 
 TEST(Hybrid, PotentialChoiceNames) {
-  EXPECT_EQ(hybrid_potential_from_string("repulsive"), HybridPotential::REPULSIVE);
-  EXPECT_THROW(hybrid_potential_from_string("attractive"), std::invalid_argument);
+  EXPECT_EQ(from_string<HybridPotential>("repulsive"), HybridPotential::REPULSIVE);
+  EXPECT_THROW(from_string<HybridPotential>("attractive"), std::invalid_argument);
   const PaperMap m = paper_map(1);
   EXPECT_THROW(plan_hybrid(m.grid.occupancy(), {400, 0}, m.goal), std::out_of_range);
 }

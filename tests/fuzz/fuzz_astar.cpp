@@ -80,11 +80,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (invalid) __builtin_trap();  // accepted an invalid potential
   if (occ(s.row, s.col) || occ(t.row, t.col)) {
-    if (r.status != AStarStatus::START_BLOCKED && r.status != AStarStatus::GOAL_BLOCKED) __builtin_trap();
+    if (r.status != PlanStatus::START_BLOCKED && r.status != PlanStatus::GOAL_BLOCKED) __builtin_trap();
     return 0;
   }
   const double want = dijkstra(occ, u, s, t, p);
-  if (std::isinf(want) != (r.status == AStarStatus::NO_PATH)) __builtin_trap();
+  if (std::isinf(want) != (r.status == PlanStatus::NO_PATH)) __builtin_trap();
   if (!std::isinf(want) && std::fabs(r.cost - want) > 1e-9 * std::fmax(1.0, want)) __builtin_trap();
   if (r.expansions > occ.size()) __builtin_trap();
   return 0;

@@ -56,3 +56,47 @@ def test_hapf_re_exports_the_compiled_api():
     for name in ("distance_transform", "compute_fields", "FieldParams", "Fields", "paper_map"):
         assert getattr(hapf, name) is getattr(hapf_cpp, name)
     assert hapf.__version__ == hapf_cpp.__version__
+
+
+def _stub_classes() -> dict[str, ast.ClassDef]:
+    tree = ast.parse(stub_path().read_text())
+    return {n.name: n for n in tree.body if isinstance(n, ast.ClassDef)}
+
+
+def _stub_members(classes: dict[str, ast.ClassDef], name: str) -> set[str]:
+    """Names a stub class declares, its stub bases included."""
+    node = classes[name]
+    names = {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
+    names |= {n.target.id for n in node.body if isinstance(n, ast.AnnAssign)}
+    for base in node.bases:
+        if isinstance(base, ast.Name) and base.id in classes:
+            names |= _stub_members(classes, base.id)
+    return names
+
+
+def test_stub_parameter_classes_match_their_declarations():
+    """The stub's parameter classes are checked against the module's declaration table."""
+    classes = _stub_classes()
+    for cls in (hapf_cpp.FieldParams, hapf_cpp.ApfParams, hapf_cpp.AStarParams):
+        node = classes[cls.__name__]
+        fields = [(n.target.id, ast.unparse(n.annotation)) for n in node.body
+                  if isinstance(n, ast.AnnAssign) and not n.target.id.startswith("_")]
+        assert fields == [(s[0], s[1]) for s in cls._parameters], cls.__name__
+        init = next(n for n in node.body if isinstance(n, ast.FunctionDef) and n.name == "__init__")
+        assert [a.arg for a in init.args.args] == ["self"]  # keyword-only
+        got = [(a.arg, ast.unparse(a.annotation), ast.literal_eval(d))
+               for a, d in zip(init.args.kwonlyargs, init.args.kw_defaults)]
+        assert got == [(s[0], s[1], s[2]) for s in cls._parameters], cls.__name__
+
+
+def test_stub_classes_match_the_module_both_ways():
+    classes = _stub_classes()
+    statuses = {n.target.id for n in classes["PlanStatus"].body if isinstance(n, ast.AnnAssign)}
+    assert statuses - {"__members__"} == set(hapf_cpp.PlanStatus.__members__)
+    for name in PUBLIC:
+        obj = getattr(hapf_cpp, name)
+        if not inspect.isclass(obj) or name == "PlanStatus":
+            continue
+        module_members = {m for m in dir(obj) if not m.startswith("_")}
+        stub_members = {m for m in _stub_members(classes, name) if not m.startswith("_")}
+        assert module_members == stub_members, (name, module_members ^ stub_members)

@@ -1,7 +1,8 @@
 // Artificial potential fields on a grid (the paper's section 3.1).
 //
 // References: O. Khatib, "Real-time obstacle avoidance for manipulators and mobile
-// robots", IJRR 5(1), 1986; ../shared/paper/hybrid-apf-paper.md, section 3.1:
+// robots", IJRR 5(1), 1986; "Hybrid Artificial Potential Field for Path Planning and
+// Obstacle Avoidance", section 3.1:
 //   U_att(x) = 1/2 xi ||x - x_goal||^2                        (cells)
 //   U_rep(x) = 1/2 eta (1/rho(x) - 1/rho0)^2  if rho(x) <= rho0, else 0
 //   U(x)     = U_att(x) + U_rep(x)
@@ -10,16 +11,26 @@
 #pragma once
 
 #include "hapf/grid.hpp"
+#include "hapf/params.hpp"
 
 namespace hapf {
 
-/// Gains and the obstacle-distance mapping of the potential fields.
+/// The parameters of FieldParams: X(type, name, default, rule, doc) each (params.hpp).
+#define HAPF_FIELD_PARAMS(X)                                                                      \
+  X(double, attractive_gain, 0.0025, rules::finite_non_negative,                                  \
+    "xi: steepness of the attractive bowl U_att = xi |x - goal|^2 / 2 (per cell^2).")             \
+  X(double, repulsive_gain, 1000.0, rules::finite_non_negative,                                   \
+    "eta: strength of the repulsive barrier U_rep = eta (1/rho - 1/rho0)^2 / 2.")                 \
+  X(double, influence_distance, 20.0, rules::positive_or_inf,                                     \
+    "rho0: beyond this rho obstacles do not repel (+inf: they repel everywhere).")                \
+  X(double, distance_scale, 1.0, rules::finite_positive,                                          \
+    "Divides the obstacle distance in cells: rho = d / distance_scale + distance_offset.")        \
+  X(double, distance_offset, 0.0, rules::finite_non_negative,                                     \
+    "Added to the scaled distance; 0 makes obstacle cells +inf.")
+
+/// Gains and the obstacle-distance mapping of the potential fields (defaults: the paper's Table 2).
 struct FieldParams {
-  double attractive_gain = 0.0025;   ///< xi: steepness of the attractive bowl (per cell^2).
-  double repulsive_gain = 1000.0;    ///< eta: strength of the repulsive barrier.
-  double influence_distance = 20.0;  ///< rho0: beyond this rho, obstacles do not repel.
-  double distance_scale = 1.0;       ///< rho = d / distance_scale + distance_offset.
-  double distance_offset = 0.0;      ///< Added to the scaled distance; 0 makes obstacle cells +inf.
+  HAPF_DECLARE_PARAMS(FieldParams, HAPF_FIELD_PARAMS)
 
   /// The paper's Table 1 (APF): rho0 2, eta 450, xi 0.0025, on rho = d / 100 + 1.
   static FieldParams paper_table1();
@@ -27,7 +38,7 @@ struct FieldParams {
   static FieldParams paper_table2();
 
   /// Throws std::invalid_argument naming the first parameter out of range.
-  void validate() const;
+  void validate() const { validate_params(*this); }
 
   /// rho for an obstacle distance d in cells.
   double rho(double distance) const { return distance / distance_scale + distance_offset; }

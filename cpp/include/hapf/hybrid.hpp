@@ -1,4 +1,6 @@
-// The paper's hybrid: potential fields (section 3.1) and A* on them (section 3.3, Algorithm 2).
+// The paper's hybrid: potential fields (section 3.1) and A* on them (section 3.3,
+// Algorithm 2) of "Hybrid Artificial Potential Field for Path Planning and Obstacle
+// Avoidance".
 #pragma once
 
 #include "hapf/astar.hpp"
@@ -12,19 +14,23 @@ enum class HybridPotential {
   REPULSIVE,  ///< U_rep alone: clearance without the pull toward the goal, which A*'s heuristic already provides.
 };
 
-/// Name of a potential choice, lower case, as Python takes it ("total", "repulsive").
-const char* to_string(HybridPotential potential);
-/// The potential choice named `name`; throws std::invalid_argument for an unknown name.
-HybridPotential hybrid_potential_from_string(const std::string& name);
+/// HybridPotential names, lower case as Python takes them.
+template <>
+struct EnumNames<HybridPotential> {
+  static constexpr const char* what = "potential";  ///< The parameter name in messages.
+  static constexpr std::array<std::pair<HybridPotential, const char*>, 2> names{{
+      {HybridPotential::TOTAL, "total"},
+      {HybridPotential::REPULSIVE, "repulsive"},
+  }};  ///< Every choice with its name.
+};
 
-/// The search of one hybrid plan and the two fields it needed.
-struct HybridResult {
-  AStarResult search;          ///< The A* outcome on the chosen field.
+/// The search of one hybrid plan (the A* result) and the two fields it needed.
+struct HybridResult : AStarResult {
   FieldArray distance;         ///< The distance transform, in cells.
   FieldArray potential_field;  ///< The field that entered the cost.
   FieldParams field_params;    ///< The parameters of the field.
   Cell goal;                   ///< The goal the field was built for.
-  HybridPotential potential;   ///< Which field entered the cost.
+  HybridPotential potential = HybridPotential::TOTAL;  ///< Which field entered the cost.
 };
 
 /// The distance transform, the chosen field for `goal` and A* on it (no other array is built); throws on bad input.

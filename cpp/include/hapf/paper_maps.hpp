@@ -1,4 +1,4 @@
-// The maps of the paper (../shared/paper/hybrid-apf-paper.md, section 4), built in.
+// The maps of the paper ("Hybrid Artificial Potential Field for Path Planning and Obstacle Avoidance", section 4), built in.
 #pragma once
 
 #include "hapf/grid.hpp"

@@ -1,0 +1,61 @@
+// The budget of one planner run: a count of work units (steps or expansions) and a time
+// limit. Every planner stops through this one type, so limits mean the same everywhere.
+#pragma once
+
+#include "hapf/plan_status.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <optional>
+
+namespace hapf {
+
+/// Limits on one run: at most a number of work units, and at most a number of seconds.
+class Budget {
+ public:
+  /// A budget of steps (APF): max_iterations steps (0 allows none), time_limit seconds (0: none).
+  static Budget steps(std::int64_t max_iterations, double time_limit) {
+    return Budget(max_iterations, PlanStatus::MAX_ITERATIONS, time_limit, 64);
+  }
+  /// A budget of expansions (searches): max_expansions (0: no limit), time_limit seconds (0: none).
+  static Budget expansions(std::int64_t max_expansions, double time_limit) {
+    return Budget(max_expansions > 0 ? max_expansions : kUnlimited, PlanStatus::EXPANSION_LIMIT,
+                  time_limit, 1024);
+  }
+
+  /// The status that ends the run before work unit number `work` (counted from 0), if any.
+  /// Why the clock only every clock_period units: reading it costs as much as a step.
+  std::optional<PlanStatus> exhausted(std::int64_t work) const {
+    if (work >= max_work_) return work_status_;
+    if (timed_ && (work & (clock_period_ - 1)) == 0 &&
+        std::chrono::steady_clock::now() > deadline_) {
+      return PlanStatus::TIME_LIMIT;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  static constexpr std::int64_t kUnlimited = std::numeric_limits<std::int64_t>::max();
+
+  Budget(std::int64_t max_work, PlanStatus work_status, double time_limit,
+         std::int64_t clock_period)
+      : max_work_(max_work),
+        work_status_(work_status),
+        timed_(time_limit > 0.0),
+        clock_period_(clock_period) {
+    if (timed_) {
+      deadline_ = std::chrono::steady_clock::now() +
+                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(time_limit));
+    }
+  }
+
+  std::int64_t max_work_;
+  PlanStatus work_status_;
+  bool timed_;
+  std::int64_t clock_period_;  // a power of two
+  std::chrono::steady_clock::time_point deadline_{};
+};
+
+}  // namespace hapf
