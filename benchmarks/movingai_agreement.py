@@ -13,15 +13,15 @@ import sys
 import time
 from pathlib import Path
 
-from hapf import movingai
+from hapf import movingai_check
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     repo = Path(__file__).resolve().parents[1]
-    parser.add_argument("--root", type=Path, default=movingai.movingai_dir(repo))
+    parser.add_argument("--root", type=Path, default=movingai_check.movingai_dir(repo))
     args = parser.parse_args()
-    pairs = movingai.scenario_files(args.root)
+    pairs = movingai_check.scenario_files(args.root)
     if not pairs:
         print(f"no scenario files under {args.root}", file=sys.stderr)
         return 2
@@ -30,8 +30,8 @@ def main() -> int:
     failures = 0
     for map_path, scen_path in pairs:
         start = time.perf_counter()
-        checks = list(movingai.check_scenarios(map_path, scen_path))
-        summary = movingai.summarize(checks, time.perf_counter() - start)
+        checks = list(movingai_check.check_scenarios(map_path, scen_path))
+        summary = movingai_check.summarize(checks, time.perf_counter() - start)
         failures += summary.rows - summary.agree
         name = scen_path.relative_to(args.root / "scen")
         print(f"| {name} | {summary.rows} | {summary.agree} | {summary.max_error:.3g} | "

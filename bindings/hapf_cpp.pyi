@@ -264,6 +264,9 @@ class HybridResult(AStarResult):
     @property
     def potential(self) -> str: ...
 
+# The values plan_hybrid's potential= takes.
+_HYBRID_POTENTIALS: Tuple[str, ...]
+
 def plan_hybrid(
     occupancy: npt.ArrayLike,
     start: Cell,

@@ -5,6 +5,10 @@
 namespace hapf::py_bind {
 
 void bind_hybrid(py::module_& m) {
+  py::list potentials;
+  for (const auto& entry : EnumNames<HybridPotential>::names) potentials.append(entry.second);
+  m.attr("_HYBRID_POTENTIALS") = py::tuple(potentials);  // the values of plan_hybrid's potential=
+
   py::class_<HybridResult, AStarResult>(
       m, "HybridResult", "The outcome of a hybrid plan: the A* result and the fields it ran on.")
       .def_property_readonly(

@@ -61,17 +61,37 @@ def _param(text: str) -> tuple[str, list[Any]]:
     return name.strip(), [_value(v.strip()) for v in values.split(",")]
 
 
+def _flag(name: str) -> str:
+    return "--" + name.replace("_", "-")
+
+
+def _add_parameter_flags(p: argparse.ArgumentParser) -> None:
+    """A flag for every declared parameter and planner option (:mod:`hapf.params`)."""
+    from hapf import params, planners
+
+    p.add_argument("--preset", dest="fields", choices=tuple(planners.FIELD_PRESETS),
+                   help="field parameters (default: table1 for apf, table2 otherwise)")
+    for name, choices in planners.options().items():
+        p.add_argument(_flag(name), dest=name, choices=choices)
+    kinds = {"float": float, "int": int, "str": str}
+    for spec in params.all_specs():
+        text = f"{spec.doc} ({spec.owner}; default {spec.default!r})"
+        if spec.kind == "bool":
+            p.add_argument(_flag(spec.name), dest=spec.name, action=argparse.BooleanOptionalAction,
+                           default=None, help=text)
+        else:
+            p.add_argument(_flag(spec.name), dest=spec.name, type=kinds[spec.kind],
+                           choices=spec.choices or None, help=text)
+
+
 def _plan_params(args: argparse.Namespace) -> dict[str, Any]:
+    from hapf import planners
+
     params: dict[str, Any] = {}
-    for key in ("cost_model", "potential_weight", "potential", "connectivity", "heuristic_weight",
-                "step", "max_iterations", "goal_tolerance", "sampling"):
+    for key in planners.parameters():
         value = getattr(args, key, None)
         if value is not None:
             params[key] = value
-    if args.corner_cutting:
-        params["corner_cutting"] = True
-    if args.preset:
-        params["fields"] = args.preset
     for name, values in args.param or []:
         if len(values) != 1:
             raise UserError(f"--param {name} takes one value in 'plan', got {len(values)}")
@@ -80,22 +100,22 @@ def _plan_params(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _reproduce(args: argparse.Namespace) -> int:
-    from hapf import experiments
+    from hapf import reproduction
 
-    for path in experiments.reproduce(args.out, show_expanded=args.expanded):
+    for path in reproduction.reproduce(args.out, show_expanded=args.expanded):
         print(path)
     return 0
 
 
 def _plan(args: argparse.Namespace) -> int:
-    from hapf import experiments
+    from hapf import maps, runs
 
-    grid, start, goal = experiments.resolve_map(args.map)
+    grid, start, goal = maps.resolve_map(args.map)
     start = args.start or start
     goal = args.goal or goal
     if start is None or goal is None:
         raise UserError(f"{args.map}: give --start and --goal (no scenario beside the map)")
-    outcome = experiments.run(grid, start, goal, args.method, _plan_params(args), map_name=args.map)
+    outcome = runs.run(grid, start, goal, args.method, _plan_params(args), map_name=args.map)
     row = outcome.row
     if args.plot:
         _plot_plan(grid, start, goal, outcome, args)
@@ -127,14 +147,13 @@ def _fields(args: argparse.Namespace) -> int:
     import matplotlib.pyplot as plt
 
     import hapf_cpp
-    from hapf import experiments, plotting
+    from hapf import maps, planners, plotting
 
-    grid, _, goal = experiments.resolve_map(args.map)
+    grid, _, goal = maps.resolve_map(args.map)
     goal = args.goal or goal
     if goal is None:
         raise UserError(f"{args.map}: give --goal (no scenario beside the map)")
-    params = (hapf_cpp.FieldParams.paper_table1() if args.preset == "table1"
-              else hapf_cpp.FieldParams.paper_table2())
+    params = planners.FIELD_PRESETS[args.preset]()
     fields = hapf_cpp.compute_fields(grid.occupancy, goal, params)
     name = Path(args.map).stem
     for field in ("repulsive", "attractive", "total"):
@@ -149,15 +168,15 @@ def _fields(args: argparse.Namespace) -> int:
 def _scenarios(args: argparse.Namespace) -> int:
     import time
 
-    from hapf import movingai
+    from hapf import movingai_check
 
     scen = Path(args.scen)
     if not scen.is_file():
         raise UserError(f"{scen}: no such scenario file")
-    map_path = Path(args.map) if args.map else movingai.map_for_scenarios(scen)
+    map_path = Path(args.map) if args.map else movingai_check.map_for_scenarios(scen)
     start = time.perf_counter()
-    checks = list(movingai.check_scenarios(map_path, scen))
-    summary = movingai.summarize(checks, time.perf_counter() - start)
+    checks = list(movingai_check.check_scenarios(map_path, scen))
+    summary = movingai_check.summarize(checks, time.perf_counter() - start)
     if args.json:
         print(json.dumps([{"start": list(c.scenario.start), "goal": list(c.scenario.goal),
                            "optimal_length": c.scenario.optimal_length, "length": c.length,
@@ -170,14 +189,14 @@ def _scenarios(args: argparse.Namespace) -> int:
 
 
 def _sweep(args: argparse.Namespace) -> int:
-    from hapf import experiments
+    from hapf import sweeps
 
     grid = dict(args.param or [])
     pairs = list(zip(args.start, args.goal)) if args.start else None
     if args.start and len(args.start) != len(args.goal or []):
         raise UserError("give as many --goal as --start")
-    tasks = experiments.sweep_tasks(args.maps, args.methods, grid, pairs)
-    paths = experiments.sweep_to_files(tasks, args.out, resume=args.resume, workers=args.workers,
+    tasks = sweeps.sweep_tasks(args.maps, args.methods, grid, pairs)
+    paths = sweeps.sweep_to_files(tasks, args.out, resume=args.resume, workers=args.workers,
                                        progress=not args.quiet, engine=args.engine,
                                        scheduler=args.scheduler)
     for path in paths:
@@ -187,13 +206,13 @@ def _sweep(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """The parser for ``hapf`` and its subcommands."""
-    from hapf import experiments, maps
+    from hapf import builtin_maps, planners, sweeps
 
     parser = _Parser(
         prog="hapf",
         description="Path planning on occupancy grids with artificial potential fields.",
-        epilog="Cells are ROW,COL. Maps are a built-in name (" + ", ".join(maps.BUILTIN_NAMES)
-        + ") or a file (.yaml, .png/.pgm, .map, .npy).",
+        epilog="Cells are ROW,COL. Maps are a built-in name ("
+        + ", ".join(builtin_maps.BUILTIN_NAMES) + ") or a file (.yaml, .png/.pgm, .map, .npy).",
     )
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     fmt = argparse.RawDescriptionHelpFormatter
@@ -210,22 +229,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("map", help="built-in map name or map file")
     p.add_argument("--start", type=_cell, help="ROW,COL (default: the map's scenario)")
     p.add_argument("--goal", type=_cell, help="ROW,COL (default: the map's scenario)")
-    p.add_argument("--method", choices=experiments.METHODS, default="hybrid")
-    p.add_argument("--cost-model", dest="cost_model",
-                   choices=("additive", "length_weighted", "trapezoid"))
-    p.add_argument("--potential-weight", dest="potential_weight", type=float)
-    p.add_argument("--potential", choices=("total", "repulsive"))
-    p.add_argument("--preset", choices=("table1", "table2"),
-                   help="field parameters (default: table1 for apf, table2 for hybrid)")
-    p.add_argument("--connectivity", type=int, choices=(4, 8))
-    p.add_argument("--corner-cutting", dest="corner_cutting", action="store_true")
-    p.add_argument("--heuristic-weight", dest="heuristic_weight", type=float)
-    p.add_argument("--step", type=float)
-    p.add_argument("--max-iterations", dest="max_iterations", type=int)
-    p.add_argument("--goal-tolerance", dest="goal_tolerance", type=float)
-    p.add_argument("--sampling", choices=("nearest", "bilinear"))
+    p.add_argument("--method", choices=planners.methods(), default="hybrid",
+                   help="; ".join(f"{n}: {planners.get(n).summary}" for n in planners.methods()))
     p.add_argument("--param", type=_param, action="append", metavar="NAME=VALUE",
                    help="any other parameter, e.g. repulsive_gain=500")
+    _add_parameter_flags(p)
     p.add_argument("--plot", type=Path, metavar="FILE", help="draw the path into a PNG")
     p.add_argument("--json", action="store_true", help="print the result row as JSON")
     p.add_argument("--memory-limit", dest="memory_limit", type=int, metavar="BYTES",
@@ -237,7 +245,7 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Write the repulsive, attractive and total fields as 3-D PNGs.")
     p.add_argument("map", help="built-in map name or map file")
     p.add_argument("--goal", type=_cell, help="ROW,COL (default: the map's scenario)")
-    p.add_argument("--preset", choices=("table1", "table2"), default="table1")
+    p.add_argument("--preset", choices=tuple(planners.FIELD_PRESETS), default="table1")
     p.add_argument("--out", type=Path, default=Path("results"), help="output folder")
     p.set_defaults(run=_fields)
 
@@ -255,13 +263,13 @@ def build_parser() -> argparse.ArgumentParser:
                        epilog=EXAMPLES["sweep"], formatter_class=fmt,
                        description="One row per run into CSV and JSON, runs spread over all cores.")
     p.add_argument("--maps", nargs="+", required=True, help="built-in names or map files")
-    p.add_argument("--methods", nargs="+", choices=experiments.METHODS, default=["hybrid"])
+    p.add_argument("--methods", nargs="+", choices=planners.methods(), default=["hybrid"])
     p.add_argument("--start", type=_cell, action="append", help="ROW,COL (repeat for pairs)")
     p.add_argument("--goal", type=_cell, action="append", help="ROW,COL, one per --start")
     p.add_argument("--param", type=_param, action="append", metavar="NAME=V1,V2",
                    help="a parameter and its values; the grid is every combination")
     p.add_argument("--workers", type=int, help="processes (default: every core)")
-    p.add_argument("--engine", choices=experiments.ENGINES, default="processes",
+    p.add_argument("--engine", choices=sweeps.ENGINES, default="processes",
                    help="where runs execute: local processes, or a Dask cluster")
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="the dask.distributed scheduler, with --engine dask")

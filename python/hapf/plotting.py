@@ -110,7 +110,7 @@ def save_figure(fig: Figure, path: str | Path, *, dpi: int = 110) -> Path:
 
     import matplotlib.pyplot as plt
 
-    from hapf.maps import atomic_write
+    from hapf.files import atomic_write
 
     path = Path(path)
     buffer = io.BytesIO()
@@ -187,7 +187,7 @@ def trajectory_figure(
     status = outcome.row["status"]
     fig, ax = plt.subplots(figsize=(7, 4.8))
     plot_map(paper.occupancy, paper.start, paper.goal, ax=ax)
-    expanded = getattr(result, "expanded", None)
+    expanded = result.expanded
     if show_expanded and expanded is not None:
         overlay = np.ma.masked_where(~expanded, np.ones(expanded.shape))
         ax.imshow(overlay, cmap="Blues", alpha=0.25, vmin=0, vmax=1.5, interpolation="nearest")

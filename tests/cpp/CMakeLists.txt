@@ -13,6 +13,12 @@ add_executable(hapf_tests
   test_hybrid.cpp
   test_parallel.cpp
   test_memory.cpp
+  test_plan_status.cpp
+  test_budget.cpp
+  test_grid_graph.cpp
+  test_heuristics.cpp
+  test_checked_potential.cpp
+  test_params.cpp
 )
 target_link_libraries(hapf_tests PRIVATE hapf::core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(hapf_tests DISCOVERY_TIMEOUT 60)

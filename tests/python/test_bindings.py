@@ -100,3 +100,19 @@ def test_stub_classes_match_the_module_both_ways():
         module_members = {m for m in dir(obj) if not m.startswith("_")}
         stub_members = {m for m in _stub_members(classes, name) if not m.startswith("_")}
         assert module_members == stub_members, (name, module_members ^ stub_members)
+
+
+def test_the_version_is_written_once(repo: Path):
+    """CMakeLists.txt holds the version; the module and the package metadata read it."""
+    import importlib.metadata
+    import re
+
+    import tomllib
+
+    cmake = (repo / "CMakeLists.txt").read_text()
+    written = re.search(r"project\(hapf VERSION ([0-9.]+)", cmake).group(1)
+    pyproject = tomllib.loads((repo / "pyproject.toml").read_text())
+    assert "version" not in pyproject["project"]
+    assert pyproject["project"]["dynamic"] == ["version"]
+    assert hapf_cpp.__version__ == hapf.__version__ == written
+    assert importlib.metadata.version("hapf") == written

@@ -89,3 +89,28 @@ def test_user_errors_are_one_line_and_exit_2(args):
 def test_help_has_an_example(command):
     done = hapf_cli(command, "--help")
     assert done.returncode == 0 and "example: hapf " + command in done.stdout
+
+
+def test_plan_has_a_flag_for_every_declared_parameter(capsys):
+    from hapf import params, planners
+
+    with pytest.raises(SystemExit):
+        main(["plan", "--help"])
+    text = capsys.readouterr().out
+    for spec in params.all_specs():
+        assert "--" + spec.name.replace("_", "-") in text, spec.name
+    for option in planners.options():
+        assert "--" + option in text
+    for method in planners.methods():
+        assert method in text
+
+
+def test_generated_flags_reach_the_planner(capsys):
+    assert main(["plan", "open", "--method", "astar", "--connectivity", "4", "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)
+    assert row["params"] == {"connectivity": 4} and row["path_length"] == 80 + 130
+    assert main(["plan", "open", "--method", "hybrid", "--no-corner-cutting",
+                 "--cost-model", "additive", "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)
+    assert row["params"] == {"corner_cutting": False, "cost_model": "additive"}
+    assert row["variant"] == "hybrid additive/total"

@@ -150,3 +150,16 @@ def test_interrupted_sweep_resumes_without_redoing_or_duplicating_rows(tmp_path)
     assert not journal.exists()
     with open(out) as f:
         assert len(list(csv.DictReader(f))) == 60
+
+
+def test_expanded_cells_are_recorded_only_when_asked():
+    plain = experiments.paper_rows()
+    shaded = experiments.paper_rows(record_expanded=True)
+    for a, b in zip(plain, shaded):
+        assert a.result.expanded is None
+        searched = b.row["method"] != "apf"
+        assert (b.result.expanded is not None) == searched
+        if searched:
+            assert int(b.result.expanded.sum()) == b.row["expansions"]
+        assert {k: v for k, v in a.row.items() if k not in ("time_ms", "params")} == {
+            k: v for k, v in b.row.items() if k not in ("time_ms", "params")}

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import hapf
-from hapf import movingai
+from hapf import movingai, movingai_check
 
 GOLDEN = Path(__file__).resolve().parent / "golden" / "planners.json"
 MOVINGAI_SAMPLE = {"arena2": 6, "den312d": 6, "maze512-1-0": 3, "8room_000": 3}
@@ -112,7 +112,7 @@ def _record_paper_rows() -> list[dict[str, Any]]:
 def _record(repo: Path) -> dict[str, Any]:
     record: dict[str, Any] = {f"map{n}": _record_paper_map(n) for n in (1, 2)}
     record["paper_rows"] = _record_paper_rows()
-    root = movingai.movingai_dir(repo)
+    root = movingai_check.movingai_dir(repo)
     if root.is_dir():
         record["movingai"] = _record_movingai(root)
     return record

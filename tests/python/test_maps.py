@@ -5,7 +5,7 @@ import pytest
 from PIL import Image
 
 import hapf
-from hapf import maps, movingai
+from hapf import maps, movingai_check
 
 
 def write_ros(tmp_path, pixels, **meta):
@@ -91,7 +91,7 @@ def test_shipped_maps_equal_builtins_with_their_scenarios(repo, name):
     (scenario,) = maps.load_scenarios(repo / "maps" / f"{name}.scen")
     assert scenario.start == start and scenario.goal == goal
     assert grid.is_free(start) and grid.is_free(goal)
-    checks = list(movingai.check_scenarios(repo / "maps" / f"{name}.yaml",
+    checks = list(movingai_check.check_scenarios(repo / "maps" / f"{name}.yaml",
                                            repo / "maps" / f"{name}.scen"))
     assert len(checks) == 1 and checks[0].agrees
 
@@ -155,7 +155,7 @@ def test_scenario_and_map_sizes_must_agree(tmp_path):
     scen = tmp_path / "t.map.scen"
     scen.write_text("version 1\n0\tt.map\t4\t2\t0\t0\t1\t1\t1.41421356\n")
     with pytest.raises(ValueError, match="4 x 2 map"):
-        list(movingai.check_scenarios(path, scen))
+        list(movingai_check.check_scenarios(path, scen))
 
 
 def test_save_map_refuses_unknown_format(tmp_path):

@@ -6,10 +6,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hapf import movingai
+from hapf import movingai, movingai_check
 
-ROOT = movingai.movingai_dir(Path(__file__).resolve().parents[2])
-PAIRS = movingai.scenario_files(ROOT) if ROOT.is_dir() else []
+ROOT = movingai_check.movingai_dir(Path(__file__).resolve().parents[2])
+PAIRS = movingai_check.scenario_files(ROOT) if ROOT.is_dir() else []
 
 # The benchmark is part of the workplace, beside the repository; CI must have it.
 if not PAIRS:
@@ -49,8 +49,8 @@ def test_nighthaven_water_class():
     ("map_path", "scen_path"), PAIRS, ids=[f"{s.parent.name}/{s.stem}" for _, s in PAIRS]
 )
 def test_sample_of_every_scenario_file_matches_published_optimum(map_path, scen_path):
-    rows = movingai.sample_rows(scen_path, count=24)
-    checks = list(movingai.check_scenarios(map_path, scen_path, rows))
+    rows = movingai_check.sample_rows(scen_path, count=24)
+    checks = list(movingai_check.check_scenarios(map_path, scen_path, rows))
     assert len(checks) >= 12
     for check in checks:
         assert check.agrees, (check.scenario, check.length, check.error, check.status)
@@ -88,16 +88,16 @@ def test_malformed_files(tmp_path):
 def test_summarize_counts_agreement_error_and_time():
     s = movingai.read_scenarios(ROOT / "scen" / "arena2.map.scen")[0]
     checks = [
-        movingai.Check(s, s.optimal_length, 0.0, 1e-6, "REACHED"),
-        movingai.Check(s, s.optimal_length + 0.5, 0.5, 1e-6, "REACHED"),  # too far off
-        movingai.Check(s, float("inf"), float("inf"), 1e-6, "NO_PATH"),
-        movingai.Check(s, s.optimal_length + 1e-7, 1e-7, 1e-6, "REACHED"),
+        movingai_check.Check(s, s.optimal_length, 0.0, 1e-6, "REACHED"),
+        movingai_check.Check(s, s.optimal_length + 0.5, 0.5, 1e-6, "REACHED"),  # too far off
+        movingai_check.Check(s, float("inf"), float("inf"), 1e-6, "NO_PATH"),
+        movingai_check.Check(s, s.optimal_length + 1e-7, 1e-7, 1e-6, "REACHED"),
     ]
-    summary = movingai.summarize(checks, seconds=0.002)
+    summary = movingai_check.summarize(checks, seconds=0.002)
     assert (summary.rows, summary.agree) == (4, 2)
     assert summary.max_error == float("inf")
     assert summary.ms_per_query == 0.5
     assert not summary.all_agree
-    empty = movingai.summarize([], seconds=0.0)
+    empty = movingai_check.summarize([], seconds=0.0)
     assert (empty.rows, empty.agree, empty.max_error, empty.ms_per_query) == (0, 0, 0.0, 0.0)
     assert empty.all_agree

@@ -1,0 +1,103 @@
+"""Single runs: plan once with a registered method and describe the run as a row.
+
+A row is a plain dict that loads straight into pandas (``pandas.DataFrame(rows)``). Path
+metrics in a row are measured on one yardstick for every method, the Table 2 total
+field of the map and goal, so rows are comparable.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+import hapf_cpp
+from hapf import planners
+
+Cell = tuple[int, int]
+
+#: Columns of a result row, in order.
+COLUMNS = ("map", "method", "variant", "start", "goal", "status", "reached", "path_length",
+           "min_clearance", "mean_clearance", "smoothness", "potential_cost", "iterations",
+           "expansions", "time_ms", "params")
+
+
+@dataclass
+class Outcome:
+    """One run: its row and the planner's result (for plots)."""
+
+    row: dict[str, Any]
+    result: Any
+
+
+def check_params(params: Mapping[str, Any]) -> None:
+    """ValueError naming any name that no planner or parameter struct declares."""
+    known = planners.parameters()
+    unknown = sorted(set(params) - set(known))
+    if unknown:
+        raise ValueError(f"unknown parameter(s) {', '.join(unknown)}; known: {', '.join(known)}")
+
+
+def yardstick(occupancy: np.ndarray, goal: Cell) -> hapf_cpp.Fields:
+    """The fields every row's metrics are measured on: Table 2 for the map and goal."""
+    return hapf_cpp.compute_fields(occupancy, goal, hapf_cpp.FieldParams.paper_table2())
+
+
+def variant_name(method: str, params: Mapping[str, Any]) -> str:
+    """The short label of a run: 'apf', 'astar (lambda 0)', 'hybrid <cost_model>/<potential>'."""
+    return planners.get(method).label(params)
+
+
+def run(
+    grid: hapf_cpp.GridMap,
+    start: Cell,
+    goal: Cell,
+    method: str,
+    params: Mapping[str, Any] | None = None,
+    *,
+    map_name: str = "",
+    reference: hapf_cpp.Fields | None = None,
+) -> Outcome:
+    """Plan once with the registered ``method`` (:func:`hapf.planners.methods`).
+
+    ``params`` takes any of :func:`hapf.planners.parameters`. ``reference`` (default: the
+    Table 2 fields of the map and goal) is the yardstick for the row's clearance and
+    potential cost.
+    """
+    params = dict(params or {})
+    check_params(params)
+    planner = planners.get(method)
+    t0 = time.perf_counter()
+    result = planner.plan(grid, start, goal, params)
+    elapsed = time.perf_counter() - t0
+    if reference is None:
+        reference = yardstick(grid.occupancy, goal)
+    reached = result.status == hapf_cpp.PlanStatus.REACHED
+    # Measures of a path that did not reach the goal would compare unlike with like: absent.
+    metrics = None
+    if reached:
+        path = np.asarray(result.path, dtype=float)
+        metrics = hapf_cpp.path_metrics(path, reference.distance, reference.total)
+    row = {
+        "map": map_name,
+        "method": method,
+        "variant": planner.label(params),
+        "start": list(start),
+        "goal": list(goal),
+        "status": result.status.name,
+        "reached": reached,
+        "path_length": metrics.length if metrics else None,
+        "min_clearance": metrics.min_clearance if metrics else None,
+        "mean_clearance": metrics.mean_clearance if metrics else None,
+        "smoothness": metrics.smoothness if metrics else None,
+        "potential_cost": metrics.potential_cost if metrics else None,
+        # A counter the planner does not keep (a search's steps, a descent's expansions) is None.
+        "iterations": result.iterations,
+        "expansions": result.expansions,
+        "time_ms": 1e3 * elapsed,
+        "params": params,
+    }
+    return Outcome(row, result)

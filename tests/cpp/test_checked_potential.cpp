@@ -1,0 +1,47 @@
+#include "hapf/checked_potential.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace hapf {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(CheckedPotential, FreeCellsMustBeFiniteAndNonNegative) {
+  OccupancyArray occ(2, 3);
+  occ << 0, 1, 0, 0, 0, 0;
+  FieldArray u = FieldArray::Zero(2, 3);
+  u(0, 1) = kInf;  // an obstacle may hold anything
+  const OccupancyMap o(occ.data(), 2, 3);
+  EXPECT_NO_THROW(CheckedPotential::check(o, FieldMap(u.data(), 2, 3)));
+  for (double bad : {-1.0, kInf, std::numeric_limits<double>::quiet_NaN()}) {
+    u(1, 2) = bad;
+    try {
+      CheckedPotential::check(o, FieldMap(u.data(), 2, 3));
+      FAIL() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("at (1, 2)"), std::string::npos) << e.what();
+    }
+  }
+  FieldArray wrong = FieldArray::Zero(3, 2);
+  EXPECT_THROW(CheckedPotential::check(o, FieldMap(wrong.data(), 3, 2)), std::invalid_argument);
+}
+
+TEST(CheckedPotential, ABuiltFieldIsTrustedOnlyWhenItsBoundIsFinite) {
+  OccupancyArray occ = OccupancyArray::Zero(2, 2);
+  FieldArray u = FieldArray::Zero(2, 2);
+  u(1, 1) = -5.0;  // not a field the builder could make: shows which path was taken
+  const OccupancyMap o(occ.data(), 2, 2);
+  const FieldMap view(u.data(), 2, 2);
+  EXPECT_NO_THROW(CheckedPotential::built_field(o, view, FieldParams::paper_table2()));
+  FieldParams absurd = FieldParams::paper_table2();
+  absurd.attractive_gain = 1e308;  // the bound overflows: the field is checked
+  EXPECT_THROW(CheckedPotential::built_field(o, view, absurd), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hapf

@@ -1,0 +1,92 @@
+"""The planner registry: a method name maps to a planner, and a new planner is one entry."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import hapf
+import hapf_cpp
+from hapf import maps, params, planners, runs, sweeps
+
+
+def test_the_registry_holds_the_methods():
+    assert planners.methods() == ("apf", "astar", "hybrid")
+    with pytest.raises(ValueError, match="method must be one of apf, astar, hybrid"):
+        planners.get("dijkstra")
+    # Every declared parameter is a run parameter, from the module's tables.
+    for cls in (hapf.FieldParams, hapf.ApfParams, hapf.AStarParams):
+        assert {s[0] for s in cls._parameters} <= set(planners.parameters())
+    assert {"fields", "potential"} <= set(planners.parameters())
+
+
+@pytest.fixture
+def four_connected_astar():
+    """A new planner, added as one registry entry."""
+    def plan(grid, start, goal, values):
+        astar = params.build(hapf_cpp.AStarParams, values)
+        astar.connectivity = 4
+        return hapf_cpp.plan_astar(grid.occupancy, np.zeros(grid.shape), start, goal, astar)
+
+    entry = planners.register(planners.Planner("astar4", "4-connected A*", plan,
+                                               lambda values: "astar4"))
+    yield entry
+    del planners.REGISTRY["astar4"]
+
+
+def test_a_new_planner_is_one_registry_entry(four_connected_astar):
+    grid, start, goal = maps.builtin_map("open")
+    row = runs.run(grid, start, goal, "astar4").row
+    assert (row["variant"], row["status"], row["iterations"]) == ("astar4", "REACHED", None)
+    # Manhattan distance: |90 - 10| + |10 - 140| cells.
+    assert row["path_length"] == 80 + 130
+    tasks = sweeps.sweep_tasks(["open"], ["astar4", "astar"])
+    rows = list(sweeps.sweep(tasks, workers=1))
+    assert [r["variant"] for r in rows] == ["astar4", "astar (lambda 0)"]
+    with pytest.raises(ValueError, match="registered already"):
+        planners.register(four_connected_astar)
+
+
+def test_unknown_parameters_and_presets_are_named():
+    grid, start, goal = maps.builtin_map("open")
+    with pytest.raises(ValueError, match="colour"):
+        runs.run(grid, start, goal, "hybrid", {"colour": "red"})
+    with pytest.raises(ValueError, match="fields must be one of table1, table2"):
+        runs.run(grid, start, goal, "hybrid", {"fields": "table3"})
+    with pytest.raises(TypeError, match="repulsive_gain"):
+        runs.run(grid, start, goal, "hybrid", {"repulsive_gain": "strong"})
+
+
+def test_the_package_has_no_import_cycle():
+    """The import graph of hapf's modules (module level and inside functions) is acyclic."""
+    package = Path(hapf.__file__).parent
+    graph: dict[str, set[str]] = {}
+    for path in package.glob("*.py"):
+        name = path.stem
+        graph[name] = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.module:
+                if node.module == "hapf":
+                    graph[name] |= {a.name for a in node.names}
+                elif node.module.startswith("hapf."):
+                    graph[name].add(node.module.split(".")[1])
+    graph.pop("__init__", None)
+    graph.pop("__main__", None)
+    state: dict[str, int] = {}
+
+    def visit(module: str, trail: list[str]) -> None:
+        if state.get(module) == 2:
+            return
+        assert state.get(module) != 1, " -> ".join([*trail, module])
+        state[module] = 1
+        for dep in sorted(graph.get(module, ())):
+            if dep in graph:
+                visit(dep, [*trail, module])
+        state[module] = 2
+
+    for module in sorted(graph):
+        visit(module, [])
+    assert "maps" not in graph["movingai"] and "movingai_check" in graph
