@@ -59,9 +59,7 @@ void bind_astar(py::module_& m) {
             const Cell g = to_cell(goal, "goal");
             py::gil_scoped_release release;
             std::lock_guard<std::mutex> guard(self.lock);
-            return self.planner->plan(s, g, attractive_heuristic(self.planner->rows(),
-                                                                 self.planner->cols(), s, g,
-                                                                 attractive_gain));
+            return self.planner->plan(s, g, Heuristic::attractive_bound(attractive_gain));
           },
           py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("attractive_gain") = 0.0,
           "The optimal path between two (row, col) cells; IndexError when one is off the grid. "
@@ -95,8 +93,7 @@ void bind_astar(py::module_& m) {
         const AStarParams p = params ? *params : AStarParams{};
         py::gil_scoped_release release;
         return plan_astar(occ.view(), pot.view(), s, g, p,
-                          attractive_heuristic(occ.array.shape(0), occ.array.shape(1), s, g,
-                                               attractive_gain));
+                          Heuristic::attractive_bound(attractive_gain));
       },
       py::arg("occupancy"), py::arg("potential"), py::arg("start"), py::arg("goal"),
       py::arg("params") = py::none(), py::kw_only(), py::arg("attractive_gain") = 0.0,

@@ -59,6 +59,13 @@ typename Info::value_type from_python(const Info& info, const py::handle& obj) {
     try {
       return obj.cast<T>();
     } catch (const py::cast_error&) {
+      // A Python int beyond the C++ type's range is a value out of range, not a wrong type.
+      if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+        if (PyLong_Check(obj.ptr()) && !PyBool_Check(obj.ptr())) {
+          throw py::value_error(std::string(info.name) + " must be " + info.rule->text + ", got " +
+                                std::string(py::repr(obj)));
+        }
+      }
       throw wrong_type();
     }
   }

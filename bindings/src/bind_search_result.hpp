@@ -26,13 +26,4 @@ inline std::string search_repr(const AStarResult& r) {
          ", path_cells=" + std::to_string(r.path.rows());
 }
 
-/// The heuristic of the attractive_gain keyword: the attractive bound (the grid distance alone for 0).
-/// Checked after the cells, so that a cell off the grid is reported first.
-inline Heuristic attractive_heuristic(Index rows, Index cols, const Cell& start, const Cell& goal,
-                                      double attractive_gain) {
-  require_in_bounds(rows, cols, start, "start");
-  require_in_bounds(rows, cols, goal, "goal");
-  return Heuristic::attractive_bound(attractive_gain);
-}
-
 }  // namespace hapf::py_bind

@@ -98,3 +98,12 @@ def test_choices_come_from_the_declaration():
     assert table["connectivity"][5] == (4, 8)
     assert dict((s[0], s[5]) for s in hapf.ApfParams._parameters)["sampling"] == (
         "nearest", "bilinear")
+
+
+def test_an_integer_beyond_its_cpp_type_is_a_value_error():
+    with pytest.raises(ValueError, match="max_expansions must be >= 0"):
+        hapf.AStarParams(max_expansions=2**70)
+    with pytest.raises(ValueError, match="connectivity"):
+        hapf.AStarParams(connectivity=2**40)
+    with pytest.raises(TypeError, match="connectivity must be int, got float"):
+        hapf.AStarParams(connectivity=8.0)
