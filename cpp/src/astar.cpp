@@ -18,31 +18,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-CheckedPotential AStarPlanner::checked(OccupancyMap occupancy, FieldMap potential,
-                                       const AStarParams& params) {
-  // The parameters and the map first, so that their errors come before the O(N) check.
-  params.validate();
-  require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
-  return CheckedPotential::check(occupancy, potential);
-}
-
 AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params,
                            std::optional<FieldMap> distance)
-    : AStarPlanner(occupancy, checked(occupancy, potential, params), params, distance) {}
+    : AStarPlanner(CheckedPotential::check(occupancy, potential), params, distance) {}
 
-AStarPlanner::AStarPlanner(OccupancyMap occupancy, CheckedPotential potential,
-                           const AStarParams& params, std::optional<FieldMap> distance)
-    : occupancy_(occupancy),
+AStarPlanner::AStarPlanner(CheckedPotential potential, const AStarParams& params,
+                           std::optional<FieldMap> distance)
+    : occupancy_(potential.occupancy()),
       potential_(potential.view()),
       distance_view_(distance),
       params_(params),
-      rows_(occupancy.rows()),
-      cols_(occupancy.cols()) {
+      rows_(occupancy_.rows()),
+      cols_(occupancy_.cols()) {
   params_.validate();
-  require_non_empty(rows_, cols_, "occupancy");
-  if (potential_.rows() != rows_ || potential_.cols() != cols_) {
-    throw std::invalid_argument("potential shape differs from occupancy shape");
-  }
   if (distance && (distance->rows() != rows_ || distance->cols() != cols_)) {
     throw std::invalid_argument("distance shape differs from occupancy shape");
   }

@@ -11,6 +11,7 @@ namespace hapf {
 CheckedPotential CheckedPotential::check(OccupancyMap occupancy, FieldMap potential) {
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
+  require_non_empty(rows, cols, "occupancy");
   if (potential.rows() != rows || potential.cols() != cols) {
     throw std::invalid_argument("potential shape (" + std::to_string(potential.rows()) + ", " +
                                 std::to_string(potential.cols()) + ") differs from occupancy shape (" +
@@ -34,7 +35,7 @@ CheckedPotential CheckedPotential::check(OccupancyMap occupancy, FieldMap potent
       }
     }
   }
-  return CheckedPotential(potential);
+  return CheckedPotential(occupancy, potential);
 }
 
 CheckedPotential CheckedPotential::built_field(OccupancyMap occupancy, FieldMap field,
@@ -46,8 +47,9 @@ CheckedPotential CheckedPotential::built_field(OccupancyMap occupancy, FieldMap 
   const double cols = static_cast<double>(occupancy.cols());
   const double worst =
       repulsive_potential(1.0, params) + 0.5 * params.attractive_gain * (rows * rows + cols * cols);
-  if (std::isfinite(worst) && field.rows() == occupancy.rows() && field.cols() == occupancy.cols()) {
-    return CheckedPotential(field);
+  if (std::isfinite(worst) && occupancy.size() > 0 && field.rows() == occupancy.rows() &&
+      field.cols() == occupancy.cols()) {
+    return CheckedPotential(occupancy, field);
   }
   return check(occupancy, field);
 }

@@ -31,7 +31,7 @@ HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell&
   OccupancyArray occ_storage;
   const OccupancyMap occ = packed_view(occupancy, occ_storage);
   const FieldMap u(field.data(), field.rows(), field.cols());
-  AStarPlanner planner(occ, CheckedPotential::built_field(occ, u, field_params), astar_params,
+  AStarPlanner planner(CheckedPotential::built_field(occ, u, field_params), astar_params,
                        FieldMap(distance.data(), distance.rows(), distance.cols()));
   const Heuristic heuristic = total ? Heuristic::attractive_bound(field_params.attractive_gain)
                                     : Heuristic::grid_distance();

@@ -1,5 +1,7 @@
 #include "hapf/checked_potential.hpp"
 
+#include "hapf/astar.hpp"
+
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -41,6 +43,20 @@ TEST(CheckedPotential, ABuiltFieldIsTrustedOnlyWhenItsBoundIsFinite) {
   FieldParams absurd = FieldParams::paper_table2();
   absurd.attractive_gain = 1e308;  // the bound overflows: the field is checked
   EXPECT_THROW(CheckedPotential::built_field(o, view, absurd), std::invalid_argument);
+}
+
+TEST(CheckedPotential, CarriesTheOccupancyItWasCheckedOn) {
+  OccupancyArray occ(1, 3);
+  occ << 0, 1, 0;
+  const FieldArray u = FieldArray::Zero(1, 3);
+  const CheckedPotential checked =
+      CheckedPotential::check(OccupancyMap(occ.data(), 1, 3), FieldMap(u.data(), 1, 3));
+  EXPECT_EQ(checked.occupancy().data(), occ.data());
+  AStarPlanner planner(checked);  // plans on that occupancy: the wall at (0, 1) blocks
+  EXPECT_EQ(planner.plan({0, 0}, {0, 2}).status, PlanStatus::NO_PATH);
+  const OccupancyArray none(0, 0);
+  EXPECT_THROW(CheckedPotential::check(OccupancyMap(none.data(), 0, 0), FieldMap(u.data(), 0, 0)),
+               std::invalid_argument);
 }
 
 }  // namespace

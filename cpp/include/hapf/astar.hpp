@@ -67,9 +67,9 @@ struct AStarResult : PlanResult<CellPath> {
 /// A* on one map and potential, reusing its buffers across queries. Not thread-safe: use one per thread.
 class AStarPlanner {
  public:
-  /// Views (not copies) of occupancy, a checked potential and optionally the distance transform, all alive while the planner is.
-  AStarPlanner(OccupancyMap occupancy, CheckedPotential potential, const AStarParams& params = {},
-               std::optional<FieldMap> distance = std::nullopt);
+  /// Views (not copies) of a checked potential with its occupancy and optionally the distance transform, all alive while the planner is.
+  explicit AStarPlanner(CheckedPotential potential, const AStarParams& params = {},
+                        std::optional<FieldMap> distance = std::nullopt);
   /// The same for a potential not yet checked: it is checked here (O(N)); throws std::invalid_argument naming a bad cell.
   AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params = {},
                std::optional<FieldMap> distance = std::nullopt);
@@ -99,8 +99,6 @@ class AStarPlanner {
   SearchEnd search(const GridGraph& graph, Index start_id, Index goal_id, const BoundHeuristic& h,
                    std::uint32_t open_mark);
   FieldView distance();
-  static CheckedPotential checked(OccupancyMap occupancy, FieldMap potential,
-                                  const AStarParams& params);
 
   OccupancyMap occupancy_;
   FieldMap potential_;

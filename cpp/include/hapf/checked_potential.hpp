@@ -9,19 +9,23 @@
 
 namespace hapf {
 
-/// A view of a potential that is finite and >= 0 on every free cell of its occupancy.
+/// Views of an occupancy and of a potential that is finite and >= 0 on every free cell of it.
 class CheckedPotential {
  public:
-  /// Checks every free cell; throws std::invalid_argument for a shape mismatch or naming the first bad cell.
+  /// Checks every free cell; throws std::invalid_argument for an empty map, a shape mismatch or naming the first bad cell.
   static CheckedPotential check(OccupancyMap occupancy, FieldMap potential);
   /// A field that potential_field() built with `params` on this occupancy: valid by construction when its largest free-cell value is finite, else checked.
   static CheckedPotential built_field(OccupancyMap occupancy, FieldMap field,
                                       const FieldParams& params);
+  /// The occupancy the potential was checked on.
+  OccupancyMap occupancy() const { return occupancy_; }
   /// The potential.
   FieldMap view() const { return potential_; }
 
  private:
-  explicit CheckedPotential(FieldMap potential) : potential_(potential) {}
+  CheckedPotential(OccupancyMap occupancy, FieldMap potential)
+      : occupancy_(occupancy), potential_(potential) {}
+  OccupancyMap occupancy_;
   FieldMap potential_;
 };
 
