@@ -13,6 +13,8 @@ pybind11_add_module(hapf_cpp
   src/bind_astar.cpp
   src/bind_hybrid.cpp
   src/bind_parallel.cpp
+  src/bind_nav2_costs.cpp
+  src/bind_reachability.cpp
 )
 target_include_directories(hapf_cpp PRIVATE src)
 target_link_libraries(hapf_cpp PRIVATE hapf::core)

@@ -9,6 +9,8 @@ add_library(hapf_core STATIC
   src/hybrid.cpp
   src/heuristics.cpp
   src/checked_potential.cpp
+  src/nav2_costs.cpp
+  src/reachability.cpp
   src/parallel.cpp
   src/memory.cpp
 )

@@ -195,6 +195,15 @@ inline py::array to_numpy(std::unique_ptr<FieldArray> field) {
   return py::array_t<double>({owned->rows(), owned->cols()}, owned->data(), release);
 }
 
+/// Hands any row-major Eigen array to numpy without a copy (as dtype `dtype`, default its own): numpy owns it from then on.
+template <typename Array>
+py::array to_numpy_owned(Array&& array, const py::dtype& dtype = py::dtype::of<typename std::decay_t<Array>::Scalar>()) {
+  using Owned = std::decay_t<Array>;
+  auto* owned = new Owned(std::forward<Array>(array));
+  py::capsule release(owned, [](void* p) { delete static_cast<Owned*>(p); });
+  return py::array(dtype, {owned->rows(), owned->cols()}, owned->data(), release);
+}
+
 /// Reads a (row, col) pair of integers, raising TypeError naming `name` otherwise.
 inline Cell to_cell(const py::handle& obj, const char* name) {
   const auto fail = [name]() {

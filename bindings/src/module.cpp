@@ -16,6 +16,8 @@ void bind_apf_planner(py::module_& m);
 void bind_astar(py::module_& m);
 void bind_hybrid(py::module_& m);
 void bind_parallel(py::module_& m);
+void bind_nav2_costs(py::module_& m);
+void bind_reachability(py::module_& m);
 }  // namespace hapf::py_bind
 
 PYBIND11_MODULE(hapf_cpp, m) {
@@ -41,4 +43,6 @@ PYBIND11_MODULE(hapf_cpp, m) {
   hapf::py_bind::bind_astar(m);
   hapf::py_bind::bind_hybrid(m);
   hapf::py_bind::bind_parallel(m);
+  hapf::py_bind::bind_nav2_costs(m);
+  hapf::py_bind::bind_reachability(m);
 }

@@ -8,6 +8,8 @@ re-exported here next to the Python helpers (maps, plots, the command line).
 
 from __future__ import annotations
 
+from hapf.maps import load_map, load_scenarios, save_map
+from hapf.planning import Plan, plan
 from hapf_cpp import (
     ApfParams,
     ApfResult,
@@ -25,6 +27,7 @@ from hapf_cpp import (
     distance_transform,
     get_memory_limit,
     get_num_threads,
+    nav2_inflation,
     paper_map,
     path_collision_free,
     path_metrics,
@@ -32,6 +35,7 @@ from hapf_cpp import (
     plan_astar,
     plan_hybrid,
     potential_field,
+    reachable,
     set_memory_limit,
     set_num_threads,
 )
@@ -54,18 +58,25 @@ __all__ = [
     "HybridResult",
     "PaperMap",
     "PathMetrics",
+    "Plan",
     "PlanStatus",
     "compute_fields",
     "distance_transform",
     "get_memory_limit",
     "get_num_threads",
+    "load_map",
+    "load_scenarios",
+    "nav2_inflation",
     "paper_map",
     "path_collision_free",
     "path_metrics",
+    "plan",
     "plan_apf",
     "plan_astar",
     "plan_hybrid",
     "potential_field",
+    "reachable",
+    "save_map",
     "set_memory_limit",
     "set_num_threads",
 ]

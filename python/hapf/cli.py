@@ -4,10 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import re
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 EXAMPLES = {
     "reproduce": "example: hapf reproduce --out results",
@@ -28,6 +32,11 @@ class UserError(Exception):
 class _Parser(argparse.ArgumentParser):
     """An argument parser whose errors are one line and exit 2."""
 
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        # "-2.0,-0.5" (a pose west and south of the origin) is a value, not an option.
+        self._negative_number_matcher = re.compile(r"^-\d+$|^-\d*\.\d+$|^-?[\d.]+,-?[\d.]+$")
+
     def error(self, message: str) -> None:  # type: ignore[override]
         self.exit(2, f"{self.prog}: error: {message}\n")
 
@@ -39,6 +48,15 @@ def _cell(text: str) -> tuple[int, int]:
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected ROW,COL integers, got {text!r}") from None
     return row, col
+
+
+def _xy(text: str) -> tuple[float, float]:
+    """'x,y' in metres as a world position."""
+    try:
+        x, y = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected X,Y in metres, got {text!r}") from None
+    return x, y
 
 
 def _value(text: str) -> Any:
@@ -71,8 +89,11 @@ def _add_parameter_flags(p: argparse.ArgumentParser) -> None:
 
     p.add_argument("--preset", dest="fields", choices=tuple(planners.FIELD_PRESETS),
                    help="field parameters (default: table1 for apf, table2 otherwise)")
-    for name, choices in planners.options().items():
-        p.add_argument(_flag(name), dest=name, choices=choices)
+    for name, option in planners.options().items():
+        p.add_argument(_flag(name), dest=name, type=option.kind, choices=option.choices or None,
+                       help=f"{option.doc} (default {option.default!r})")
+    p.add_argument("--robot-radius-m", dest="robot_radius_m", type=float, metavar="METRES",
+                   help="the robot's radius in metres (instead of --robot-radius in cells)")
     kinds = {"float": float, "int": int, "str": str}
     for spec in params.all_specs():
         text = f"{spec.doc} ({spec.owner}; default {spec.default!r})"
@@ -92,6 +113,8 @@ def _plan_params(args: argparse.Namespace) -> dict[str, Any]:
         value = getattr(args, key, None)
         if value is not None:
             params[key] = value
+    if getattr(args, "robot_radius_m", None) is not None:
+        params["robot_radius_m"] = args.robot_radius_m
     for name, values in args.param or []:
         if len(values) != 1:
             raise UserError(f"--param {name} takes one value in 'plan', got {len(values)}")
@@ -107,39 +130,81 @@ def _reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def _plan_options(args: argparse.Namespace) -> dict[str, Any]:
+    """The options of hapf.plan given on the command line: tolerances and snapping."""
+    options: dict[str, Any] = {"snap_start": args.snap_start}
+    if args.tolerance is not None:
+        options["goal_tolerance"] = args.tolerance
+    if args.tolerance_m is not None:
+        options["goal_tolerance_m"] = args.tolerance_m
+    return options
+
+
+def _write_path(outcome: Any, path: Path) -> None:
+    """The path in cells and metres: CSV (row, col, x, y) or JSON."""
+    from hapf.files import atomic_write
+
+    plan = outcome.plan
+    if path.suffix.lower() == ".json":
+        text = json.dumps({"path": np.asarray(plan.path).tolist(),
+                           "path_xy": plan.path_xy.tolist()})
+    elif path.suffix.lower() == ".csv":
+        lines = ["row,col,x,y"] + [f"{r!r},{c!r},{x!r},{y!r}" for (r, c), (x, y)
+                                   in zip(np.asarray(plan.path).tolist(), plan.path_xy.tolist())]
+        text = "\n".join(lines) + "\n"
+    else:
+        raise UserError(f"--path-out {path}: use a .csv or .json file")
+    atomic_write(path, lambda f: f.write(text.encode()))
+
+
 def _plan(args: argparse.Namespace) -> int:
     from hapf import maps, runs
 
     grid, start, goal = maps.resolve_map(args.map)
-    start = args.start or start
-    goal = args.goal or goal
-    if start is None or goal is None:
-        raise UserError(f"{args.map}: give --start and --goal (no scenario beside the map)")
-    outcome = runs.run(grid, start, goal, args.method, _plan_params(args), map_name=args.map)
-    row = outcome.row
+    start = args.start or (None if args.start_xy else start)
+    goal = args.goal or (None if args.goal_xy else goal)
+    if (start is None and args.start_xy is None) or (goal is None and args.goal_xy is None):
+        raise UserError(f"{args.map}: give --start/--start-xy and --goal/--goal-xy "
+                        "(no scenario beside the map)")
+    outcome = runs.run(grid, start, goal, args.method, _plan_params(args), map_name=args.map,
+                       start_xy=args.start_xy, goal_xy=args.goal_xy, **_plan_options(args))
+    row, plan = outcome.row, outcome.plan
     if args.plot:
-        _plot_plan(grid, start, goal, outcome, args)
+        _plot_plan(grid, outcome, args)
+    if args.path_out:
+        _write_path(outcome, args.path_out)
     if args.json:
-        row = dict(row, path=outcome.result.path.tolist())
+        row = dict(row, path=np.asarray(plan.path).tolist(), path_xy=plan.path_xy.tolist(),
+                   start_used=list(plan.start), goal_used=list(plan.goal),
+                   start_xy=list(grid.cell_to_world(plan.start)),
+                   goal_xy=list(grid.cell_to_world(plan.goal)))
         print(json.dumps(row))
     else:
         length = "-" if row["path_length"] is None else f"{row['path_length']:.2f}"
         clearance = "-" if row["min_clearance"] is None else f"{row['min_clearance']:.2f}"
-        print(f"{row['variant']} on {args.map} {tuple(start)} -> {tuple(goal)}: {row['status']}, "
-              f"length {length}, min clearance {clearance}, {row['time_ms']:.1f} ms")
+        moved = ""
+        if plan.start_snapped:
+            moved += f", start snapped to {plan.start}"
+        if plan.goal_adjusted:
+            moved += f", goal within tolerance at {plan.goal}"
+        print(f"{row['variant']} on {args.map} {plan.requested_start} -> {plan.requested_goal}: "
+              f"{row['status']}{moved}, length {length} cells, min clearance {clearance}, "
+              f"{row['time_ms']:.1f} ms")
     return 0 if row["reached"] else 1
 
 
-def _plot_plan(grid: Any, start: Any, goal: Any, outcome: Any, args: argparse.Namespace) -> None:
+def _plot_plan(grid: Any, outcome: Any, args: argparse.Namespace) -> None:
     import matplotlib.pyplot as plt
 
     from hapf import plotting
 
+    plan = outcome.plan
     fig, ax = plt.subplots(figsize=(7, 4.8))
-    plotting.plot_map(grid.occupancy, start, goal, ax=ax)
-    plotting.plot_path(outcome.result.path, ax=ax, label=outcome.row["variant"])
+    plotting.plot_grid(grid, plan.start, plan.goal, ax=ax)
+    if len(plan.path):
+        plotting.plot_path_xy(plan.path_xy, ax=ax, label=outcome.row["variant"])
     ax.set_title(f"{args.map}: {outcome.row['variant']}, {outcome.row['status']}")
-    ax.legend(loc="best", fontsize=8)
+    plotting.legend_outside(ax)
     plotting.save_figure(fig, args.plot)
 
 
@@ -229,13 +294,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("map", help="built-in map name or map file")
     p.add_argument("--start", type=_cell, help="ROW,COL (default: the map's scenario)")
     p.add_argument("--goal", type=_cell, help="ROW,COL (default: the map's scenario)")
+    p.add_argument("--start-xy", dest="start_xy", type=_xy, metavar="X,Y",
+                   help="the start in metres, in the map's ROS frame (instead of --start)")
+    p.add_argument("--goal-xy", dest="goal_xy", type=_xy, metavar="X,Y",
+                   help="the goal in metres, in the map's ROS frame (instead of --goal)")
+    p.add_argument("--tolerance", type=float, metavar="CELLS",
+                   help="a blocked or unreachable goal: plan to the reachable free cell nearest "
+                        "it within this distance, as NavFn does")
+    p.add_argument("--tolerance-m", dest="tolerance_m", type=float, metavar="METRES",
+                   help="--tolerance in metres")
+    p.add_argument("--snap-start", dest="snap_start", action="store_true",
+                   help="a start in an obstacle or its inflation steps out to the nearest free "
+                        "cell")
     p.add_argument("--method", choices=planners.methods(), default="hybrid",
                    help="; ".join(f"{n}: {planners.get(n).summary}" for n in planners.methods()))
     p.add_argument("--param", type=_param, action="append", metavar="NAME=VALUE",
                    help="any other parameter, e.g. repulsive_gain=500")
     _add_parameter_flags(p)
     p.add_argument("--plot", type=Path, metavar="FILE", help="draw the path into a PNG")
-    p.add_argument("--json", action="store_true", help="print the result row as JSON")
+    p.add_argument("--json", action="store_true",
+                   help="print the result row as JSON, the path in cells and metres")
+    p.add_argument("--path-out", dest="path_out", type=Path, metavar="FILE",
+                   help="write the path in cells and metres to FILE.csv or FILE.json")
     p.add_argument("--memory-limit", dest="memory_limit", type=int, metavar="BYTES",
                    help="refuse a plan needing more memory (default: what is available)")
     p.set_defaults(run=_plan)
@@ -290,6 +370,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         hapf_cpp.set_memory_limit(args.memory_limit)
     try:
         return int(args.run(args))
+    except BrokenPipeError:
+        # The reader went away (hapf plan ... | head): end quietly, as Unix tools do, and
+        # keep Python from complaining while it flushes standard output at exit.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141  # 128 + SIGPIPE
     except ModuleNotFoundError as error:
         print(f"hapf {args.command}: error: {error.name} is not installed "
               "(pip install 'hapf[plot]' for figures)", file=sys.stderr)

@@ -1,8 +1,10 @@
-"""Map files in and out: ROS map_server YAML + image, plain images, MovingAI ``.map``, ``.npy``.
+"""Map files in and out: ROS map_server YAML + image, plain images, MovingAI ``.map``,
+``.npy``, and ROS bags (:mod:`hapf.ros_maps`).
 
-Every loader returns a :class:`hapf.GridMap` (obstacle = True). Images keep their row
-order: grid row 0 is the image's top row, as numpy and matplotlib show it. (A ROS map
-frame has y pointing up from the bottom-left pixel; hapf's grid y grows with the row.)
+Every loader returns a :class:`hapf.GridMap` (obstacle = True) in one convention: grid
+row 0 is the image's top row, as numpy and matplotlib show it, and world coordinates are
+the ROS map frame, y up, the origin at the lower-left corner of the bottom row. A format
+without a placement (images, ``.map``, ``.npy``) has resolution 1 and origin (0, 0).
 
 Image decoding is Pillow's and YAML parsing PyYAML's; hapf only interprets the values.
 """
@@ -16,14 +18,14 @@ from pathlib import Path
 import numpy as np
 
 import hapf_cpp
-from hapf import movingai
+from hapf import movingai, ros_maps
 from hapf.builtin_maps import BUILTIN_NAMES, builtin_map
 from hapf.files import atomic_write
 
 #: What a cell between the ROS free and occupied thresholds becomes.
-UNKNOWN_CHOICES = ("occupied", "free")
-#: Pixel values written for free and occupied cells (the map_server convention).
-ROS_FREE, ROS_OCCUPIED = 254, 0
+UNKNOWN_CHOICES = ros_maps.UNKNOWN_CHOICES
+#: Pixel values written for free, occupied and unknown cells (map_server's trinary values).
+ROS_FREE, ROS_OCCUPIED, ROS_UNKNOWN = 254, 0, 205
 _IMAGE_SUFFIXES = {".png", ".pgm", ".bmp", ".tif", ".tiff", ".jpg", ".jpeg", ".gif"}
 _ROS_REQUIRED = ("image", "resolution", "origin", "occupied_thresh", "free_thresh")
 _ROS_MODES = ("trinary", "scale", "raw")
@@ -35,11 +37,15 @@ def load_map(
     unknown: str = "occupied",
     threshold: float = 0.5,
     passable: str = movingai.LAND,
+    topic: str = "/map",
 ) -> hapf_cpp.GridMap:
     """Read a map file, by its suffix:
 
     - ``.yaml``/``.yml``: ROS map_server metadata and its image; ``unknown`` says what cells
       between the free and occupied thresholds become ("occupied", the safe default, or "free").
+      The unknown cells are kept in ``GridMap.unknown``. A nonzero yaw is refused.
+    - ``.bag`` or a ROS 2 bag folder: the latest ``nav_msgs/OccupancyGrid`` on ``topic``
+      (needs ``pip install 'hapf[ros]'``).
     - ``.png``, ``.pgm`` and other images: dark is obstacle, a pixel below ``threshold`` * 255.
     - ``.map``: MovingAI grid; cells outside ``passable`` are obstacles.
     - ``.npy``: a 2-D bool or integer array, nonzero = obstacle.
@@ -47,6 +53,8 @@ def load_map(
     A malformed file raises ValueError naming the file and the problem.
     """
     path = Path(path)
+    if ros_maps.is_bag(path):
+        return ros_maps.read_bag_map(path, topic, unknown=unknown)
     if not path.is_file():
         raise ValueError(f"{path}: no such map file")
     suffix = path.suffix.lower()
@@ -74,6 +82,8 @@ def save_map(grid: hapf_cpp.GridMap, path: str | os.PathLike[str]) -> Path:
     path = Path(path)
     suffix = path.suffix.lower()
     pixels = np.where(grid.occupancy, ROS_OCCUPIED, ROS_FREE).astype(np.uint8)
+    if grid.unknown is not None:
+        pixels[grid.unknown] = ROS_UNKNOWN
     if suffix in (".yaml", ".yml"):
         image = path.with_suffix(".pgm")
         _write_image(pixels, image)
@@ -161,6 +171,7 @@ def _load_ros(path: Path, unknown: str) -> hapf_cpp.GridMap:
         ) from None
     if len(origin) != 3:
         raise ValueError(f"{path}: origin must be [x, y, yaw], got {meta['origin']!r}")
+    ros_maps.require_no_yaw(origin[2], str(path))
     if not 0.0 <= free_thresh <= occupied_thresh <= 1.0:
         raise ValueError(
             f"{path}: need 0 <= free_thresh <= occupied_thresh <= 1, "
@@ -179,9 +190,11 @@ def _load_ros(path: Path, unknown: str) -> hapf_cpp.GridMap:
         value = gray / 255.0 if negate else (255.0 - gray) / 255.0
     occupied = value > occupied_thresh
     free = value < free_thresh
-    obstacle = occupied | (~free & (unknown == "occupied"))
+    unknown_cells = ~(occupied | free)
+    obstacle = occupied | (unknown_cells & (unknown == "occupied"))
     try:
-        return hapf_cpp.GridMap(obstacle, resolution=resolution, origin=(origin[0], origin[1]))
+        return hapf_cpp.GridMap(obstacle, resolution=resolution, origin=(origin[0], origin[1]),
+                                unknown=unknown_cells if unknown_cells.any() else None)
     except ValueError as error:
         raise ValueError(f"{path}: {error}") from None
 

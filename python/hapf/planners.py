@@ -27,6 +27,44 @@ FIELD_PRESETS: dict[str, Callable[[], hapf_cpp.FieldParams]] = {
 
 
 @dataclass(frozen=True)
+class Option:
+    """A run option beyond the declared parameters: its type, default, allowed values and doc."""
+
+    kind: type
+    default: Any
+    doc: str
+    choices: tuple[Any, ...] = ()
+
+
+#: Options every planner takes.
+COMMON_OPTIONS: dict[str, Option] = {
+    "robot_radius": Option(float, 0.0, "the robot's radius in cells: every cell whose centre lies "
+                           "within it of an obstacle cell's centre is untraversable"),
+}
+
+
+def blocked_cells(grid: hapf_cpp.GridMap, robot_radius: float) -> np.ndarray:
+    """The configuration space: obstacles, and cells within ``robot_radius`` (cells) of one.
+
+    Derived from the distance transform (no second dilation pass).
+    """
+    if not (robot_radius >= 0.0 and np.isfinite(robot_radius)):
+        raise ValueError(f"robot_radius must be finite and >= 0, got {robot_radius}")
+    if robot_radius == 0.0:
+        return np.asarray(grid.occupancy)
+    return hapf_cpp.distance_transform(grid.occupancy) <= robot_radius
+
+
+def configuration_space(grid: hapf_cpp.GridMap, values: Mapping[str, Any]) -> hapf_cpp.GridMap:
+    """``grid`` with the robot's footprint (option robot_radius) made untraversable."""
+    radius = float(values.get("robot_radius", 0.0))
+    if radius == 0.0:
+        return grid
+    return hapf_cpp.GridMap(blocked_cells(grid, radius), resolution=grid.resolution,
+                            origin=grid.origin, unknown=grid.unknown)
+
+
+@dataclass(frozen=True)
 class Planner:
     """One method a run can use."""
 
@@ -38,8 +76,8 @@ class Planner:
     label: Callable[[Mapping[str, Any]], str]
     #: The field preset the run starts from unless the values name one ("fields").
     field_preset: str = "table2"
-    #: The planner's own options (name -> allowed values), beyond the declared parameters.
-    options: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    #: The planner's own options, beyond the declared parameters and COMMON_OPTIONS.
+    options: Mapping[str, Option] = field(default_factory=dict)
 
     def field_params(self, values: Mapping[str, Any]) -> hapf_cpp.FieldParams:
         """The FieldParams of a run: the preset ("fields", else this planner's) with overrides."""
@@ -74,9 +112,9 @@ def methods() -> tuple[str, ...]:
     return tuple(REGISTRY)
 
 
-def options() -> dict[str, tuple[str, ...]]:
-    """Every planner option (name -> allowed values), across the registry."""
-    out: dict[str, tuple[str, ...]] = {}
+def options() -> dict[str, Option]:
+    """Every run option: the common ones and each planner's own, across the registry."""
+    out = dict(COMMON_OPTIONS)
     for planner in REGISTRY.values():
         out.update(planner.options)
     return out
@@ -87,24 +125,58 @@ def parameters() -> tuple[str, ...]:
     return tuple(dict.fromkeys(("fields", *options(), *(s.name for s in hp.all_specs()))))
 
 
+#: Run parameters that are distances in cells, and so may be given in metres as <name>_m.
+#: influence_distance is in rho units: converted through the field's distance mapping.
+DISTANCE_PARAMETERS = ("robot_radius", "step", "goal_tolerance", "oscillation_radius",
+                       "influence_distance")
+
+
+def check_params(params: Mapping[str, Any]) -> None:
+    """ValueError naming any name that no planner or parameter struct declares."""
+    known = (*parameters(), *(f"{name}_m" for name in DISTANCE_PARAMETERS))
+    unknown = sorted(set(params) - set(known))
+    if unknown:
+        raise ValueError(f"unknown parameter(s) {', '.join(unknown)}; known: {', '.join(known)}")
+
+
 # The methods.
 
 
 def _plan_apf(grid: hapf_cpp.GridMap, start: Cell, goal: Cell, values: Mapping[str, Any]) -> Any:
+    grid = configuration_space(grid, values)
     fields = hapf_cpp.compute_fields(grid.occupancy, goal, APF.field_params(values))
     return hapf_cpp.plan_apf(fields, start, goal, hp.build(hapf_cpp.ApfParams, values))
 
 
 def _plan_astar(grid: hapf_cpp.GridMap, start: Cell, goal: Cell, values: Mapping[str, Any]) -> Any:
+    grid = configuration_space(grid, values)
     params = hp.build(hapf_cpp.AStarParams, values)
     params.potential_weight = 0.0  # plain shortest paths, whatever the values say
     return hapf_cpp.plan_astar(grid.occupancy, np.zeros(grid.shape), start, goal, params)
 
 
+def nav2_costs(grid: hapf_cpp.GridMap, values: Mapping[str, Any]) -> np.ndarray:
+    """Nav2's inflation costs of ``grid``, the robot's radius as the inscribed radius."""
+    option = HYBRID.options
+    return hapf_cpp.nav2_inflation(
+        hapf_cpp.distance_transform(grid.occupancy), grid.resolution,
+        float(values.get("robot_radius", 0.0)) * grid.resolution,
+        float(values.get("inflation_radius", option["inflation_radius"].default)),
+        float(values.get("cost_scaling_factor", option["cost_scaling_factor"].default)))
+
+
 def _plan_hybrid(grid: hapf_cpp.GridMap, start: Cell, goal: Cell, values: Mapping[str, Any]) -> Any:
+    potential = values.get("potential", "total")
+    if potential == "nav2":
+        # Smac Planner 2D's objective: length_weighted on U = cost / 252 with lambda =
+        # cost_travel_multiplier (2.0 unless given); costs >= 253 are untraversable.
+        cost = nav2_costs(grid, values)
+        params = hp.build(hapf_cpp.AStarParams, {"potential_weight": 2.0, **values})
+        return hapf_cpp.plan_astar(cost >= hapf_cpp.NAV2_INSCRIBED_COST, cost / 252.0, start, goal,
+                                   params)
+    grid = configuration_space(grid, values)
     return hapf_cpp.plan_hybrid(grid.occupancy, start, goal, HYBRID.field_params(values),
-                                hp.build(hapf_cpp.AStarParams, values),
-                                potential=values.get("potential", "total"))
+                                hp.build(hapf_cpp.AStarParams, values), potential=potential)
 
 
 def _hybrid_label(values: Mapping[str, Any]) -> str:
@@ -119,5 +191,12 @@ ASTAR = register(Planner(
     "astar", "plain A* (lambda 0): the shortest path, for comparison",
     _plan_astar, lambda values: "astar (lambda 0)"))
 HYBRID = register(Planner(
-    "hybrid", "the paper's Algorithm 2: A* on the potential (Table 2 fields)",
-    _plan_hybrid, _hybrid_label, options={"potential": hapf_cpp._HYBRID_POTENTIALS}))
+    "hybrid", "the paper's Algorithm 2: A* on the potential (Table 2 fields), or on Nav2's costs",
+    _plan_hybrid, _hybrid_label, options={
+        "potential": Option(str, "total", "the field in the cost: the paper's total, the repulsive "
+                            "part alone, or Nav2's inflation costs (Smac 2D's objective)",
+                            (*hapf_cpp._HYBRID_POTENTIALS, "nav2")),
+        "inflation_radius": Option(float, 0.55, "metres: Nav2's inflation radius (potential nav2)"),
+        "cost_scaling_factor": Option(float, 10.0, "Nav2's exponential decay factor (potential "
+                                      "nav2)"),
+    }))

@@ -67,6 +67,72 @@ def plot_map(
     return ax
 
 
+def grid_extent(grid: hapf_cpp.GridMap) -> tuple[float, float, float, float]:
+    """(left, right, bottom, top) of a grid in metres, for imshow's extent."""
+    ox, oy = grid.origin
+    return (ox, ox + grid.cols * grid.resolution, oy, oy + grid.rows * grid.resolution)
+
+
+def plot_grid(
+    grid: hapf_cpp.GridMap,
+    start: Cell | None = None,
+    goal: Cell | None = None,
+    *,
+    ax: Axes | None = None,
+    crop: bool = True,
+    title: str | None = None,
+) -> Axes:
+    """Draw a map in metres (the ROS map frame): free white, obstacles black, unknown grey.
+
+    With ``crop`` (the default) the view is the known area, with a margin of 5 cells.
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(7, 4.8))
+    shade = np.where(np.asarray(grid.occupancy), 0.0, 1.0)
+    unknown = grid.unknown
+    if unknown is not None:
+        shade[np.asarray(unknown)] = 0.62
+    # Row 0 is the top row: imshow's "upper" origin with the map's extent puts it at the top.
+    ax.imshow(shade, cmap="gray", vmin=0.0, vmax=1.0, origin="upper", extent=grid_extent(grid),
+              interpolation="nearest")
+    if crop and unknown is not None and not np.asarray(unknown).all():
+        rows, cols = np.nonzero(~np.asarray(unknown))
+        r0, r1 = max(rows.min() - 5, 0), min(rows.max() + 5, grid.rows - 1)
+        c0, c1 = max(cols.min() - 5, 0), min(cols.max() + 5, grid.cols - 1)
+        corners = grid.cells_to_world(np.array([[r1 + 0.5, c0 - 0.5], [r0 - 0.5, c1 + 0.5]]))
+        ax.set_xlim(corners[0, 0], corners[1, 0])
+        ax.set_ylim(corners[0, 1], corners[1, 1])
+    for cell, style, name in ((start, dict(marker="o", color="tab:green", markersize=9), "start"),
+                              (goal, dict(marker="*", color="tab:red", markersize=14), "goal")):
+        if cell is not None:
+            x, y = grid.cell_to_world(tuple(cell))
+            ax.plot(x, y, linestyle="none", label=name, **style)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_aspect("equal")
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def plot_path_xy(
+    path_xy: np.ndarray, *, ax: Axes, color: str = "tab:blue", label: str | None = None
+) -> Axes:
+    """Draw an (N, 2) path of world (x, y) points in metres over a :func:`plot_grid` map."""
+    path_xy = np.asarray(path_xy, dtype=float)
+    if path_xy.ndim != 2 or path_xy.shape[1] != 2:
+        raise ValueError(f"path_xy must have shape (N, 2), got {path_xy.shape}")
+    ax.plot(path_xy[:, 0], path_xy[:, 1], "-", color=color, linewidth=2, label=label)
+    return ax
+
+
+def legend_outside(ax: Axes) -> None:
+    """The legend to the right of the drawing, where it covers nothing."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=8)
+
+
 def plot_field_surface(
     field: np.ndarray,
     *,

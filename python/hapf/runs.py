@@ -16,6 +16,8 @@ import numpy as np
 
 import hapf_cpp
 from hapf import planners
+from hapf.planners import check_params
+from hapf.planning import Plan, plan
 
 Cell = tuple[int, int]
 
@@ -27,18 +29,11 @@ COLUMNS = ("map", "method", "variant", "start", "goal", "status", "reached", "pa
 
 @dataclass
 class Outcome:
-    """One run: its row and the planner's result (for plots)."""
+    """One run: its row, the planner's result (for plots; None when no planner ran) and the plan."""
 
     row: dict[str, Any]
     result: Any
-
-
-def check_params(params: Mapping[str, Any]) -> None:
-    """ValueError naming any name that no planner or parameter struct declares."""
-    known = planners.parameters()
-    unknown = sorted(set(params) - set(known))
-    if unknown:
-        raise ValueError(f"unknown parameter(s) {', '.join(unknown)}; known: {', '.join(known)}")
+    plan: Plan
 
 
 def yardstick(occupancy: np.ndarray, goal: Cell) -> hapf_cpp.Fields:
@@ -53,41 +48,46 @@ def variant_name(method: str, params: Mapping[str, Any]) -> str:
 
 def run(
     grid: hapf_cpp.GridMap,
-    start: Cell,
-    goal: Cell,
+    start: Cell | None,
+    goal: Cell | None,
     method: str,
     params: Mapping[str, Any] | None = None,
     *,
     map_name: str = "",
     reference: hapf_cpp.Fields | None = None,
+    **plan_options: Any,
 ) -> Outcome:
-    """Plan once with the registered ``method`` (:func:`hapf.planners.methods`).
+    """Plan once with the registered ``method`` (:func:`hapf.planners.methods`) through
+    :func:`hapf.plan`, and describe the run as a row.
 
-    ``params`` takes any of :func:`hapf.planners.parameters`. ``reference`` (default: the
-    Table 2 fields of the map and goal) is the yardstick for the row's clearance and
-    potential cost.
+    ``params`` takes any of :func:`hapf.planners.parameters` (distances also as
+    ``<name>_m``). ``plan_options`` go to :func:`hapf.plan` (``start_xy``, ``goal_xy``,
+    ``goal_tolerance``, ``snap_start``, ...). ``reference`` (default: the Table 2 fields
+    of the map and goal) is the yardstick for the row's clearance and potential cost.
     """
     params = dict(params or {})
-    check_params(params)
-    planner = planners.get(method)
+    check_params(params)  # before any work; hapf.plan checks again after the unit conversion
+    planners.get(method)
     t0 = time.perf_counter()
-    result = planner.plan(grid, start, goal, params)
+    outcome = plan(grid, start, goal, method=method, params=params, **plan_options)
     elapsed = time.perf_counter() - t0
+    result = outcome.result
+    start, goal = outcome.requested_start, outcome.requested_goal
     if reference is None:
         reference = yardstick(grid.occupancy, goal)
-    reached = result.status == hapf_cpp.PlanStatus.REACHED
+    reached = outcome.reached
     # Measures of a path that did not reach the goal would compare unlike with like: absent.
     metrics = None
     if reached:
-        path = np.asarray(result.path, dtype=float)
+        path = np.asarray(outcome.path, dtype=float)
         metrics = hapf_cpp.path_metrics(path, reference.distance, reference.total)
     row = {
         "map": map_name,
         "method": method,
-        "variant": planner.label(params),
+        "variant": planners.get(method).label(params),
         "start": list(start),
         "goal": list(goal),
-        "status": result.status.name,
+        "status": outcome.status.name,
         "reached": reached,
         "path_length": metrics.length if metrics else None,
         "min_clearance": metrics.min_clearance if metrics else None,
@@ -95,9 +95,9 @@ def run(
         "smoothness": metrics.smoothness if metrics else None,
         "potential_cost": metrics.potential_cost if metrics else None,
         # A counter the planner does not keep (a search's steps, a descent's expansions) is None.
-        "iterations": result.iterations,
-        "expansions": result.expansions,
+        "iterations": result.iterations if result is not None else None,
+        "expansions": result.expansions if result is not None else None,
         "time_ms": 1e3 * elapsed,
         "params": params,
     }
-    return Outcome(row, result)
+    return Outcome(row, result, outcome)

@@ -36,14 +36,17 @@ TEST(GridMap, BoundsAndFreeChecks) {
   EXPECT_FALSE(grid.is_free({5, 5}));
 }
 
-TEST(GridMap, WorldConversionUsesCellCentres) {
+TEST(GridMap, WorldConversionIsTheRosMapFrame) {
   const GridMap grid(OccupancyArray::Zero(4, 5), 0.5, -1.0, 2.0);
   const WorldPoint p = grid.cell_to_world({1, 3});
   EXPECT_DOUBLE_EQ(p.x, -1.0 + 3.5 * 0.5);
-  EXPECT_DOUBLE_EQ(p.y, 2.0 + 1.5 * 0.5);
+  EXPECT_DOUBLE_EQ(p.y, 2.0 + 2.5 * 0.5);  // row 1 of 4 is 2.5 cells above the bottom edge
   EXPECT_EQ(grid.world_to_cell(p), (Cell{1, 3}));
-  // The corner belongs to cell (0, 0); the far edge is off the grid.
-  EXPECT_EQ(grid.world_to_cell({-1.0, 2.0}), (Cell{0, 0}));
+  // The origin corner belongs to the bottom row's first cell; the far edges are off the grid.
+  EXPECT_EQ(grid.world_to_cell({-1.0, 2.0}), (Cell{3, 0}));
+  EXPECT_EQ(grid.world_to_cell({-1.0, 2.0 + 4 * 0.5 - 1e-9}), (Cell{0, 0}));
+  EXPECT_THROW(grid.world_to_cell({-1.0, 2.0 + 4 * 0.5}), std::out_of_range);
+  EXPECT_THROW(grid.world_to_cell({-1.0, 1.99}), std::out_of_range);
   EXPECT_THROW(grid.world_to_cell({-1.0 + 5 * 0.5, 2.0}), std::out_of_range);
   EXPECT_THROW(grid.world_to_cell({-1.01, 2.0}), std::out_of_range);
   EXPECT_THROW(grid.world_to_cell({1e300, 2.0}), std::out_of_range);

@@ -26,7 +26,7 @@ void expect_round_trip(std::size_t count) {
 }
 
 TEST(EnumNames, EveryEnumRoundTrips) {
-  expect_round_trip<PlanStatus>(10);
+  expect_round_trip<PlanStatus>(12);
   expect_round_trip<CostModel>(3);
   expect_round_trip<GradientSampling>(2);
   expect_round_trip<HybridPotential>(2);

@@ -100,7 +100,7 @@ def test_plan_has_a_flag_for_every_declared_parameter(capsys):
     for spec in params.all_specs():
         assert "--" + spec.name.replace("_", "-") in text, spec.name
     for option in planners.options():
-        assert "--" + option in text
+        assert "--" + option.replace("_", "-") in text
     for method in planners.methods():
         assert method in text
 

@@ -33,13 +33,15 @@ def test_bounds_and_free_checks():
     assert grid.is_free((0, 0)) and not grid.is_free((0, 1)) and not grid.is_free((5, 5))
 
 
-def test_world_conversion_uses_cell_centres():
+def test_world_conversion_is_the_ros_map_frame():
     grid = hapf.GridMap(np.zeros((4, 5), bool), resolution=0.5, origin=(-1.0, 2.0))
     assert grid.resolution == 0.5 and grid.origin == (-1.0, 2.0)
     x, y = grid.cell_to_world((1, 3))
-    assert (x, y) == (-1.0 + 3.5 * 0.5, 2.0 + 1.5 * 0.5)
+    assert (x, y) == (-1.0 + 3.5 * 0.5, 2.0 + 2.5 * 0.5)  # y grows upward from the bottom row
     assert grid.world_to_cell(x, y) == (1, 3)
-    assert grid.world_to_cell(-1.0, 2.0) == (0, 0)
+    assert grid.world_to_cell(-1.0, 2.0) == (3, 0)  # the origin is the lower-left corner
+    with pytest.raises(IndexError, match=r"world point \(-1, 4\) is off the map: x in \[-1, 1.5\)"):
+        grid.world_to_cell(-1.0, 4.0)
     with pytest.raises(IndexError):
         grid.world_to_cell(-1.0 + 5 * 0.5, 2.0)
     with pytest.raises(IndexError):

@@ -38,7 +38,8 @@ def test_the_old_status_names_are_the_one_enum():
     assert hapf.AStarStatus is hapf.PlanStatus and hapf.ApfStatus is hapf.PlanStatus
     assert list(hapf.PlanStatus.__members__) == [
         "REACHED", "NO_PATH", "START_BLOCKED", "GOAL_BLOCKED", "LOCAL_MINIMUM", "OSCILLATION",
-        "COLLISION", "MAX_ITERATIONS", "EXPANSION_LIMIT", "TIME_LIMIT"]
+        "COLLISION", "MAX_ITERATIONS", "EXPANSION_LIMIT", "TIME_LIMIT", "START_IN_INFLATION",
+        "GOAL_IN_INFLATION"]
 
 
 def test_failures_share_the_enum_too():

@@ -1,10 +1,12 @@
 // Grid maps and the one grid convention of hapf.
 //
 // Convention (stated once, used everywhere): arrays are row-major; a cell is
-// addressed (row, col) with row 0 the first row of the array; distances are in
-// cells unless a name says metres. World coordinates put x along columns and y
-// along rows: the centre of cell (row, col) is
-//   (x, y) = (origin_x + (col + 0.5) * resolution, origin_y + (row + 0.5) * resolution).
+// addressed (row, col) with row 0 the first row of the array (an image's top row);
+// distances are in cells unless a name says metres. World coordinates are the ROS map
+// frame (REP 103, map_server, Nav2's Costmap2D): x grows along the columns, y grows
+// upward, and the origin is the world position of the lower-left corner of the bottom
+// row's first cell. The bottom row is the last row, so the centre of cell (row, col) is
+//   (x, y) = (origin_x + (col + 0.5) * resolution, origin_y + (rows - row - 0.5) * resolution).
 #pragma once
 
 #include <Eigen/Core>
@@ -33,10 +35,10 @@ struct Cell {
   friend bool operator!=(const Cell& a, const Cell& b) { return !(a == b); }
 };
 
-/// A point in world coordinates (metres): x along columns, y along rows.
+/// A point in world coordinates (metres, the ROS map frame): x along columns, y upward.
 struct WorldPoint {
   double x = 0.0;  ///< Metres along the column axis.
-  double y = 0.0;  ///< Metres along the row axis.
+  double y = 0.0;  ///< Metres upward, from the bottom row toward row 0.
 };
 
 /// Read-only view of an occupancy whose owner outlives the view.
@@ -66,9 +68,9 @@ void require_non_empty(Index rows, Index cols, const char* what);
 /// An occupancy grid with its placement in the world.
 class GridMap {
  public:
-  /// Takes the occupancy (nonzero = obstacle, stored as 0/1); resolution in metres per cell.
+  /// Takes the occupancy (nonzero = obstacle, stored as 0/1); resolution in metres per cell; origin the lower-left corner; unknown (nonzero = unknown, empty: all known) of the same shape.
   explicit GridMap(OccupancyArray occupancy, double resolution = 1.0, double origin_x = 0.0,
-                   double origin_y = 0.0);
+                   double origin_y = 0.0, OccupancyArray unknown = {});
 
   /// Number of rows.
   Index rows() const { return occupancy_.rows(); }
@@ -80,10 +82,12 @@ class GridMap {
   const OccupancyArray& occupancy() const { return occupancy_; }
   /// Metres per cell.
   double resolution() const { return resolution_; }
-  /// World x of the grid's corner at (row, col) = (0, 0).
+  /// World x of the lower-left corner (the bottom row's first cell).
   double origin_x() const { return origin_x_; }
-  /// World y of the grid's corner at (row, col) = (0, 0).
+  /// World y of the lower-left corner (the bottom row's first cell).
   double origin_y() const { return origin_y_; }
+  /// 1 where a cell is unknown (0/1), or empty when every cell is known.
+  const OccupancyArray& unknown() const { return unknown_; }
 
   /// True when the cell lies on the grid.
   bool in_bounds(const Cell& cell) const { return hapf::in_bounds(rows(), cols(), cell); }
@@ -96,7 +100,10 @@ class GridMap {
 
   /// Centre of a cell in world coordinates; throws std::out_of_range off the grid.
   WorldPoint cell_to_world(const Cell& cell) const;
-  /// Cell containing a world point; throws std::out_of_range off the grid, invalid_argument on NaN.
+  /// World (x, y) of real-valued (row, col) cell coordinates, N x 2 (a cell's centre at integer coordinates); no bounds check.
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> cells_to_world(
+      const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>& cells) const;
+  /// Cell containing a world point (floor, as Costmap2D::worldToMap); throws std::out_of_range off the grid, invalid_argument on NaN.
   Cell world_to_cell(const WorldPoint& point) const;
 
  private:
@@ -104,6 +111,7 @@ class GridMap {
   double resolution_;
   double origin_x_;
   double origin_y_;
+  OccupancyArray unknown_;
 };
 
 }  // namespace hapf

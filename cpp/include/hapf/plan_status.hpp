@@ -18,13 +18,15 @@ enum class PlanStatus {
   MAX_ITERATIONS,   ///< The step budget ran out first.
   EXPANSION_LIMIT,  ///< The expansion budget ran out first.
   TIME_LIMIT,       ///< The time budget ran out first.
+  START_IN_INFLATION,  ///< The start cell is free, but within the robot's radius of an obstacle.
+  GOAL_IN_INFLATION,   ///< The goal cell is free, but within the robot's radius of an obstacle.
 };
 
 /// PlanStatus names, upper case as Python shows them.
 template <>
 struct EnumNames<PlanStatus> {
   static constexpr const char* what = "status";  ///< The parameter name in messages.
-  static constexpr std::array<std::pair<PlanStatus, const char*>, 10> names{{
+  static constexpr std::array<std::pair<PlanStatus, const char*>, 12> names{{
       {PlanStatus::REACHED, "REACHED"},
       {PlanStatus::NO_PATH, "NO_PATH"},
       {PlanStatus::START_BLOCKED, "START_BLOCKED"},
@@ -35,6 +37,8 @@ struct EnumNames<PlanStatus> {
       {PlanStatus::MAX_ITERATIONS, "MAX_ITERATIONS"},
       {PlanStatus::EXPANSION_LIMIT, "EXPANSION_LIMIT"},
       {PlanStatus::TIME_LIMIT, "TIME_LIMIT"},
+      {PlanStatus::START_IN_INFLATION, "START_IN_INFLATION"},
+      {PlanStatus::GOAL_IN_INFLATION, "GOAL_IN_INFLATION"},
   }};  ///< Every status with its name.
 };
 
