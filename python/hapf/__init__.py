@@ -11,6 +11,8 @@ from __future__ import annotations
 from hapf.maps import load_map, load_scenarios, save_map
 from hapf.planning import Plan, plan
 from hapf_cpp import (
+    NAV2_INSCRIBED_COST,
+    NAV2_LETHAL_COST,
     ApfParams,
     ApfResult,
     AStarParams,
@@ -45,6 +47,8 @@ from hapf_cpp import __version__ as __version__
 AStarStatus = ApfStatus = PlanStatus
 
 __all__ = [
+    "NAV2_INSCRIBED_COST",
+    "NAV2_LETHAL_COST",
     "AStarParams",
     "AStarPlanner",
     "AStarResult",

@@ -260,7 +260,10 @@ def _sweep(args: argparse.Namespace) -> int:
     pairs = list(zip(args.start, args.goal)) if args.start else None
     if args.start and len(args.start) != len(args.goal or []):
         raise UserError("give as many --goal as --start")
-    tasks = sweeps.sweep_tasks(args.maps, args.methods, grid, pairs)
+    pairs_xy = list(zip(args.start_xy, args.goal_xy)) if args.start_xy else None
+    if args.start_xy and len(args.start_xy) != len(args.goal_xy or []):
+        raise UserError("give as many --goal-xy as --start-xy")
+    tasks = sweeps.sweep_tasks(args.maps, args.methods, grid, pairs, pairs_xy)
     paths = sweeps.sweep_to_files(tasks, args.out, resume=args.resume, workers=args.workers,
                                        progress=not args.quiet, engine=args.engine,
                                        scheduler=args.scheduler)
@@ -346,6 +349,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--methods", nargs="+", choices=planners.methods(), default=["hybrid"])
     p.add_argument("--start", type=_cell, action="append", help="ROW,COL (repeat for pairs)")
     p.add_argument("--goal", type=_cell, action="append", help="ROW,COL, one per --start")
+    p.add_argument("--start-xy", dest="start_xy", type=_xy, action="append", metavar="X,Y",
+                   help="a start in metres in each map's ROS frame (repeat for pairs)")
+    p.add_argument("--goal-xy", dest="goal_xy", type=_xy, action="append", metavar="X,Y",
+                   help="X,Y in metres, one per --start-xy")
     p.add_argument("--param", type=_param, action="append", metavar="NAME=V1,V2",
                    help="a parameter and its values; the grid is every combination")
     p.add_argument("--workers", type=int, help="processes (default: every core)")

@@ -71,6 +71,35 @@ def load_map(
     raise ValueError(f"{path}: unknown map format {suffix!r} (use .yaml, an image, .map or .npy)")
 
 
+def load_costmap(path: str | os.PathLike[str]) -> np.ndarray:
+    """A Nav2 costmap as a uint8 cost grid (row 0 the image's top row), for planning on.
+
+    An 8-bit grey image (.png, .pgm) holds the cost in each pixel, as Nav2 defines it:
+    0 free, 1-252 inflated, 253 inscribed, 254 lethal, 255 unknown; a ``.npy`` holds a
+    uint8 array. Plan on it with ``plan_astar(cost >= 253, cost / 252.0, start, goal,
+    AStarParams(potential_weight=2.0))``, Smac Planner 2D's objective.
+    """
+    from PIL import Image, UnidentifiedImageError
+
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"{path}: no such costmap file")
+    if path.suffix.lower() == ".npy":
+        cost = _read_npy_array(path)
+        if cost.dtype != np.uint8:
+            raise ValueError(f"{path}: a costmap array must be uint8, got dtype {cost.dtype}")
+        return cost
+    try:
+        with Image.open(path) as image:
+            image.load()
+            if image.mode not in ("L", "P"):
+                raise ValueError(f"{path}: a costmap image must be 8-bit grey, got mode "
+                                 f"{image.mode}")
+            return np.array(image.convert("L"), dtype=np.uint8)
+    except (UnidentifiedImageError, OSError, SyntaxError) as error:
+        raise ValueError(f"{path}: cannot read image: {error}") from None
+
+
 def load_scenarios(path: str | os.PathLike[str]) -> list[movingai.Scenario]:
     """The rows of a MovingAI ``.scen`` file, start and goal as (row, col)."""
     return movingai.read_scenarios(path)
@@ -130,13 +159,18 @@ def _read_gray(path: Path) -> np.ndarray:
     return rgb.mean(axis=2)
 
 
-def _read_npy(path: Path) -> np.ndarray:
+def _read_npy_array(path: Path) -> np.ndarray:
     try:
         array = np.load(path, allow_pickle=False)
     except (ValueError, OSError, EOFError) as error:
         raise ValueError(f"{path}: cannot read .npy: {error}") from None
     if array.ndim != 2 or array.size == 0:
         raise ValueError(f"{path}: expected a non-empty 2-D array, got shape {array.shape}")
+    return array
+
+
+def _read_npy(path: Path) -> np.ndarray:
+    array = _read_npy_array(path)
     if array.dtype.kind not in "biu":
         raise ValueError(f"{path}: expected a bool or integer array, got dtype {array.dtype}")
     return array != 0
@@ -220,5 +254,5 @@ def resolve_map(
     return grid, None, None
 
 
-__all__ = ["BUILTIN_NAMES", "atomic_write", "builtin_map", "load_map", "load_scenarios",
-           "resolve_map", "save_map"]
+__all__ = ["BUILTIN_NAMES", "atomic_write", "builtin_map", "load_costmap", "load_map",
+           "load_scenarios", "resolve_map", "save_map"]

@@ -52,11 +52,16 @@ def sweep_tasks(
     methods: Sequence[str],
     grid: dict[str, Sequence[Any]] | None = None,
     pairs: Sequence[tuple[Cell, Cell]] | None = None,
+    pairs_xy: Sequence[tuple[tuple[float, float], tuple[float, float]]] | None = None,
 ) -> list[Task]:
     """The runs of a sweep: maps x start/goal pairs x methods x parameter combinations.
 
-    Without ``pairs``, each map's own start and goal are used.
+    ``pairs`` are (row, col) cells; ``pairs_xy`` world positions in metres, converted to
+    each map's cells (IndexError for a position off a map). Without either, each map's
+    own start and goal are used.
     """
+    if pairs and pairs_xy:
+        raise ValueError("give pairs in cells or pairs_xy in metres, not both")
     combos = parameter_grid(grid or {})
     for combo in combos:
         check_params(combo)
@@ -64,7 +69,10 @@ def sweep_tasks(
     tasks = []
     for spec in map_specs:
         g, start, goal = resolve_map(spec)
-        map_pairs = list(pairs) if pairs else ([(start, goal)] if start is not None else [])
+        if pairs_xy:
+            map_pairs = [(g.world_to_cell(*s), g.world_to_cell(*t)) for s, t in pairs_xy]
+        else:
+            map_pairs = list(pairs) if pairs else ([(start, goal)] if start is not None else [])
         if not map_pairs:
             raise ValueError(f"{spec}: no start and goal (give pairs, or a .scen beside the map)")
         for (s, t), method, combo in itertools.product(map_pairs, methods, combos):

@@ -114,3 +114,61 @@ def test_generated_flags_reach_the_planner(capsys):
     row = json.loads(capsys.readouterr().out)
     assert row["params"] == {"corner_cutting": False, "cost_model": "additive"}
     assert row["variant"] == "hybrid additive/total"
+
+
+def test_plan_in_metres_writes_the_path_in_cells_and_metres(repo, tmp_path, capsys):
+    from hapf import maps as hmaps
+
+    grid = hmaps.load_map(repo / "maps" / "narrow.yaml")
+    start, goal = (20, 10), (80, 140)
+    sx, sy = grid.cell_to_world(start)
+    gx, gy = grid.cell_to_world(goal)
+    csv_out, json_out = tmp_path / "p.csv", tmp_path / "p.json"
+    args = ["plan", str(repo / "maps" / "narrow.yaml"), "--start-xy", f"{sx},{sy}",
+            "--goal-xy", f"{gx},{gy}", "--json"]
+    assert main([*args, "--path-out", str(csv_out)]) == 0
+    row = json.loads(capsys.readouterr().out)
+    assert row["start"] == list(start) and row["goal"] == list(goal)
+    assert row["path"][0] == list(start) and row["path_xy"][0] == [sx, sy]
+    lines = csv_out.read_text().splitlines()
+    assert lines[0] == "row,col,x,y" and len(lines) == len(row["path"]) + 1
+    assert main([*args, "--path-out", str(json_out)]) == 0
+    capsys.readouterr()
+    assert json.loads(json_out.read_text())["path_xy"] == row["path_xy"]
+    # The same plan from cells.
+    assert main(["plan", str(repo / "maps" / "narrow.yaml"), "--start", "20,10", "--goal",
+                 "80,140", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["path"] == row["path"]
+
+
+def test_negative_positions_tolerance_and_snapping_on_the_command_line(capsys):
+    # "open" is 100 x 150 at resolution 1, origin (0, 0): x = col + 0.5, y = 100 - row - 0.5.
+    assert main(["plan", "open", "--start-xy", "10.5,9.5", "--goal-xy", "140.5,89.5",
+                 "--robot-radius", "1.5", "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)
+    assert row["start_used"] == [90, 10] and row["goal_used"] == [10, 140]
+    assert main(["plan", "open", "--start-xy", "-2.0,-0.5", "--goal", "10,140"]) == 2
+    assert "off the map" in capsys.readouterr().err
+    assert main(["plan", "u_trap", "--goal", "50,92", "--tolerance", "4", "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)
+    assert row["goal_used"] != [50, 92] and row["status"] == "REACHED"
+    assert main(["plan", "u_trap", "--goal", "50,92", "--json"]) == 1
+
+
+def test_a_closed_pipe_ends_quietly():
+    done = subprocess.run(f"{sys.executable} -m hapf plan map2 --json | head -c 20",
+                          shell=True, capture_output=True, text=True)
+    assert done.stdout and done.stderr == "", done.stderr
+
+
+def test_sweep_takes_pairs_in_metres(tmp_path):
+    from hapf import sweeps
+
+    tasks = sweeps.sweep_tasks(["open"], ["astar"], pairs_xy=[((10.5, 9.5), (140.5, 89.5))])
+    assert (tasks[0].start, tasks[0].goal) == ((90, 10), (10, 140))
+    out = tmp_path / "s.csv"
+    done = hapf_cli("sweep", "--maps", "open", "--methods", "astar", "--start-xy", "10.5,9.5",
+                    "--goal-xy", "140.5,89.5", "--quiet", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    rows = json.loads(out.with_suffix(".json").read_text())
+    assert rows[0]["start"] == [90, 10] and rows[0]["status"] == "REACHED"

@@ -52,3 +52,32 @@ def test_bad_field_shapes():
         plotting.plot_field_surface(np.zeros((4, 4)), stride=0)
     with pytest.raises(ValueError, match="2-D"):
         plotting.plot_map(np.zeros(4))
+
+
+def test_a_file_map_is_drawn_in_metres_cropped_with_unknown_grey():
+    import matplotlib.pyplot as plt
+
+    from hapf import plotting
+
+    occ = np.zeros((40, 60), bool)
+    unknown = np.ones((40, 60), bool)
+    unknown[10:20, 20:35] = False  # the known area
+    occ |= unknown
+    occ[15, 25] = True
+    grid = hapf.GridMap(occ, resolution=0.05, origin=(-10.0, -10.0), unknown=unknown)
+    fig, ax = plt.subplots()
+    plotting.plot_grid(grid, (12, 22), (18, 30), ax=ax)
+    plotting.legend_outside(ax)
+    assert ax.get_xlabel() == "x (m)" and ax.get_ylabel() == "y (m)"
+    image = ax.get_images()[0].get_array()
+    assert image[0, 0] == 0.62 and image[15, 25] == 0.0 and image[12, 22] == 1.0
+    # Cropped to the known rows 10-19 and columns 20-34, with 5 cells of margin.
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    assert (x0, x1) == pytest.approx((-10.0 + 15 * 0.05, -10.0 + 40 * 0.05))
+    assert (y0, y1) == pytest.approx((-10.0 + (40 - 25) * 0.05, -10.0 + (40 - 5) * 0.05))
+    start = ax.get_lines()[0].get_xydata()[0]
+    assert tuple(start) == pytest.approx(grid.cell_to_world((12, 22)))
+    fig.canvas.draw()
+    legend = ax.get_legend().get_window_extent()
+    assert legend.x0 >= ax.get_window_extent().x1  # outside the drawing
+    plt.close(fig)
