@@ -75,8 +75,13 @@ def _cell(grid: hapf_cpp.GridMap, cell: Any, xy: Any, what: str) -> Cell:
     return cell  # type: ignore[return-value]
 
 
-def in_cells(grid: hapf_cpp.GridMap, values: Mapping[str, Any]) -> dict[str, Any]:
-    """``values`` with every ``<distance>_m`` converted to cells by the map's resolution."""
+def in_cells(grid: hapf_cpp.GridMap, values: Mapping[str, Any],
+             planner: planners.Planner | None = None) -> dict[str, Any]:
+    """``values`` with every ``<distance>_m`` converted to cells by the map's resolution.
+
+    ``influence_distance_m`` goes through the distance mapping of ``planner``'s field
+    (default: the hybrid's), since rho0 is on rho = d / distance_scale + distance_offset.
+    """
     out = {k: v for k, v in values.items() if not k.endswith("_m")}
     for key, value in values.items():
         if not key.endswith("_m"):
@@ -89,9 +94,8 @@ def in_cells(grid: hapf_cpp.GridMap, values: Mapping[str, Any]) -> dict[str, Any
             raise ValueError(f"give {name} in cells or {key} in metres, not both")
         out[name] = float(value) / grid.resolution
     if "influence_distance_m" in values:
-        # rho0 is on the field's mapping rho = d / distance_scale + distance_offset.
-        field = planners.HYBRID.field_params({k: v for k, v in out.items()
-                                              if k != "influence_distance"})
+        field = (planner or planners.HYBRID).field_params(
+            {k: v for k, v in out.items() if k != "influence_distance"})
         out["influence_distance"] = (out["influence_distance"] / field.distance_scale
                                      + field.distance_offset)
     return out
@@ -146,7 +150,7 @@ def plan(
         values["robot_radius"] = robot_radius
     if robot_radius_m is not None:
         values["robot_radius_m"] = robot_radius_m
-    values = in_cells(grid, values)
+    values = in_cells(grid, values, planner)
     tolerance = 0.0
     if goal_tolerance is not None or goal_tolerance_m is not None:
         tolerance = (goal_tolerance if goal_tolerance is not None
@@ -187,7 +191,8 @@ def plan(
                                    corner_cutting=astar.corner_cutting)
         nearby = _nearest(reach, last, within=tolerance)
         if nearby is None:
-            status = status or blocked_status(last, S.GOAL_BLOCKED, S.GOAL_IN_INFLATION)
+            if status is None:  # the goal is blocked, and no cell near it can stand in
+                status = blocked_status(last, S.GOAL_BLOCKED, S.GOAL_IN_INFLATION)
         else:
             used_goal = nearby
             result = planner.plan(grid, used_start, used_goal, values)

@@ -101,6 +101,11 @@ def test_distances_in_metres_convert_by_the_resolution():
 
     assert in_cells(grid, {"influence_distance_m": 1.0, "fields": "table1"})[
         "influence_distance"] == pytest.approx(10.0 / 100.0 + 1.0)
+    # Each method's own preset: APF's is Table 1, the hybrid's Table 2 (rho = d).
+    assert in_cells(grid, {"influence_distance_m": 1.0}, planners.APF)[
+        "influence_distance"] == pytest.approx(10.0 / 100.0 + 1.0)
+    assert in_cells(grid, {"influence_distance_m": 1.0}, planners.HYBRID)[
+        "influence_distance"] == pytest.approx(10.0)
     with pytest.raises(ValueError, match="not both"):
         in_cells(grid, {"step": 1.0, "step_m": 0.1})
     with pytest.raises(ValueError, match="only distances"):
