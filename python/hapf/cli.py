@@ -141,13 +141,12 @@ def _plan_options(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _write_path(outcome: Any, path: Path) -> None:
-    """The path in cells and metres: CSV (row, col, x, y) or JSON."""
+    """The path in cells and metres: CSV (row, col, x, y), or JSON (the plan's to_dict)."""
     from hapf.files import atomic_write
 
     plan = outcome.plan
     if path.suffix.lower() == ".json":
-        text = json.dumps({"path": np.asarray(plan.path).tolist(),
-                           "path_xy": plan.path_xy.tolist()})
+        text = json.dumps(plan.to_dict())
     elif path.suffix.lower() == ".csv":
         lines = ["row,col,x,y"] + [f"{r!r},{c!r},{x!r},{y!r}" for (r, c), (x, y)
                                    in zip(np.asarray(plan.path).tolist(), plan.path_xy.tolist())]
