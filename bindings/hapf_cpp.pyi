@@ -300,3 +300,48 @@ def nav2_inflation(
 def reachable(
     occupancy: npt.ArrayLike, start: Cell, *, connectivity: int = 8, corner_cutting: bool = False
 ) -> npt.NDArray[np.bool_]: ...
+
+class NavfnParams:
+    cost_model: str
+    potential_weight: float
+    connectivity: int
+    corner_cutting: bool
+    descent: str
+    gradient_step: float
+    max_expansions: int
+    time_limit: float
+    compute_metrics: bool
+    def __init__(
+        self,
+        *,
+        cost_model: str = 'length_weighted',
+        potential_weight: float = 1.0,
+        connectivity: int = 8,
+        corner_cutting: bool = False,
+        descent: str = 'neighbour',
+        gradient_step: float = 0.5,
+        max_expansions: int = 0,
+        time_limit: float = 0.0,
+        compute_metrics: bool = True,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class NavfnResult(_PlanResult):
+    @property
+    def path(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def cost(self) -> float: ...
+    @property
+    def length(self) -> float: ...
+    @property
+    def cost_to_goal(self) -> Optional[npt.NDArray[np.float64]]: ...
+
+def plan_navfn(
+    occupancy: npt.ArrayLike,
+    potential: npt.ArrayLike,
+    start: Cell,
+    goal: Cell,
+    params: Optional[NavfnParams] = None,
+) -> NavfnResult: ...

@@ -11,6 +11,7 @@ add_library(hapf_core STATIC
   src/checked_potential.cpp
   src/nav2_costs.cpp
   src/reachability.cpp
+  src/navfn.cpp
   src/parallel.cpp
   src/memory.cpp
 )

@@ -14,7 +14,8 @@ from typing import Any, TypeVar
 import hapf_cpp
 
 #: The parameter structs whose values a run takes by name.
-PARAM_CLASSES: tuple[type, ...] = (hapf_cpp.FieldParams, hapf_cpp.ApfParams, hapf_cpp.AStarParams)
+PARAM_CLASSES: tuple[type, ...] = (hapf_cpp.FieldParams, hapf_cpp.ApfParams, hapf_cpp.AStarParams,
+                                   hapf_cpp.NavfnParams)
 
 P = TypeVar("P")
 

@@ -165,18 +165,35 @@ def nav2_costs(grid: hapf_cpp.GridMap, values: Mapping[str, Any]) -> np.ndarray:
         float(values.get("cost_scaling_factor", option["cost_scaling_factor"].default)))
 
 
+def nav2_problem(
+    grid: hapf_cpp.GridMap, values: Mapping[str, Any]
+) -> tuple[np.ndarray, np.ndarray, dict[str, Any]]:
+    """Smac Planner 2D's objective on ``grid``: the occupancy (costs >= 253 untraversable),
+    U = cost / 252, and the values with lambda = cost_travel_multiplier (2.0 unless given)."""
+    cost = nav2_costs(grid, values)
+    return cost >= hapf_cpp.NAV2_INSCRIBED_COST, cost / 252.0, {"potential_weight": 2.0, **values}
+
+
 def _plan_hybrid(grid: hapf_cpp.GridMap, start: Cell, goal: Cell, values: Mapping[str, Any]) -> Any:
     potential = values.get("potential", "total")
     if potential == "nav2":
-        # Smac Planner 2D's objective: length_weighted on U = cost / 252 with lambda =
-        # cost_travel_multiplier (2.0 unless given); costs >= 253 are untraversable.
-        cost = nav2_costs(grid, values)
-        params = hp.build(hapf_cpp.AStarParams, {"potential_weight": 2.0, **values})
-        return hapf_cpp.plan_astar(cost >= hapf_cpp.NAV2_INSCRIBED_COST, cost / 252.0, start, goal,
-                                   params)
+        occupancy, u, values = nav2_problem(grid, values)
+        return hapf_cpp.plan_astar(occupancy, u, start, goal,
+                                   hp.build(hapf_cpp.AStarParams, values))
     grid = configuration_space(grid, values)
     return hapf_cpp.plan_hybrid(grid.occupancy, start, goal, HYBRID.field_params(values),
                                 hp.build(hapf_cpp.AStarParams, values), potential=potential)
+
+
+def _plan_navfn(grid: hapf_cpp.GridMap, start: Cell, goal: Cell, values: Mapping[str, Any]) -> Any:
+    potential = values.get("potential", "total")
+    if potential == "nav2":
+        occupancy, u, values = nav2_problem(grid, values)
+    else:
+        occupancy = configuration_space(grid, values).occupancy
+        u = hapf_cpp.potential_field(hapf_cpp.distance_transform(occupancy), goal,
+                                     NAVFN.field_params(values), attractive=potential == "total")
+    return hapf_cpp.plan_navfn(occupancy, u, start, goal, hp.build(hapf_cpp.NavfnParams, values))
 
 
 def _hybrid_label(values: Mapping[str, Any]) -> str:
@@ -200,3 +217,9 @@ HYBRID = register(Planner(
         "cost_scaling_factor": Option(float, 10.0, "Nav2's exponential decay factor (potential "
                                       "nav2)"),
     }))
+NAVFN = register(Planner(
+    "navfn", "a navigation function: the cost-to-goal field by Dijkstra, then its descent (no "
+    "local minimum but the goal)",
+    _plan_navfn,
+    lambda values: f"navfn {values.get('descent', 'neighbour')}/{values.get('potential', 'total')}",
+    options={"potential": HYBRID.options["potential"]}))

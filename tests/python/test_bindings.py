@@ -77,7 +77,8 @@ def _stub_members(classes: dict[str, ast.ClassDef], name: str) -> set[str]:
 def test_stub_parameter_classes_match_their_declarations():
     """The stub's parameter classes are checked against the module's declaration table."""
     classes = _stub_classes()
-    for cls in (hapf_cpp.FieldParams, hapf_cpp.ApfParams, hapf_cpp.AStarParams):
+    for cls in (hapf_cpp.FieldParams, hapf_cpp.ApfParams, hapf_cpp.AStarParams,
+                hapf_cpp.NavfnParams):
         node = classes[cls.__name__]
         fields = [(n.target.id, ast.unparse(n.annotation)) for n in node.body
                   if isinstance(n, ast.AnnAssign) and not n.target.id.startswith("_")]

@@ -11,7 +11,7 @@ import pytest
 
 import hapf
 
-PARAM_CLASSES = [hapf.FieldParams, hapf.ApfParams, hapf.AStarParams]
+PARAM_CLASSES = [hapf.FieldParams, hapf.ApfParams, hapf.AStarParams, hapf.NavfnParams]
 
 
 def other_value(spec: tuple) -> object:

@@ -19,19 +19,25 @@ def every_planner_result() -> dict[str, object]:
         "plan_astar": hapf.plan_astar(m.occupancy, total, m.start, m.goal),
         "AStarPlanner.plan": hapf.AStarPlanner(m.occupancy, total).plan(m.start, m.goal),
         "plan_hybrid": hapf.plan_hybrid(m.occupancy, m.start, m.goal),
+        "plan_navfn": hapf.plan_navfn(m.occupancy, np.where(np.isfinite(total), total, 0.0),
+                                      m.start, m.goal),
     }
 
 
-@pytest.mark.parametrize("name", ["plan_apf", "plan_astar", "AStarPlanner.plan", "plan_hybrid"])
+@pytest.mark.parametrize("name", ["plan_apf", "plan_astar", "AStarPlanner.plan", "plan_hybrid",
+                                  "plan_navfn"])
 def test_every_planner_returns_plan_status_and_the_core(name):
     result = every_planner_result()[name]
     assert type(result.status) is hapf.PlanStatus
     assert result.status.name == "REACHED"
     for attribute in CORE:
         assert hasattr(result, attribute), (name, attribute)
-    # A counter a planner does not keep is None, the other an int.
-    counted = [a for a in ("iterations", "expansions") if getattr(result, a) is not None]
-    assert len(counted) == 1 and getattr(result, counted[0]) > 0
+    # A counter a planner does not keep is None: APF steps, searches expand, navfn does both
+    # (the field's expansions, then the descent's steps).
+    kept = {"plan_apf": {"iterations"}, "plan_navfn": {"iterations", "expansions"}}.get(
+        name, {"expansions"})
+    counted = {a for a in ("iterations", "expansions") if getattr(result, a) is not None}
+    assert counted == kept and all(getattr(result, a) > 0 for a in counted)
 
 
 def test_the_old_status_names_are_the_one_enum():

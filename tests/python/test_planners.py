@@ -14,11 +14,11 @@ from hapf import maps, params, planners, runs, sweeps
 
 
 def test_the_registry_holds_the_methods():
-    assert planners.methods() == ("apf", "astar", "hybrid")
-    with pytest.raises(ValueError, match="method must be one of apf, astar, hybrid"):
+    assert planners.methods() == ("apf", "astar", "hybrid", "navfn")
+    with pytest.raises(ValueError, match="method must be one of apf, astar, hybrid, navfn"):
         planners.get("dijkstra")
     # Every declared parameter is a run parameter, from the module's tables.
-    for cls in (hapf.FieldParams, hapf.ApfParams, hapf.AStarParams):
+    for cls in (hapf.FieldParams, hapf.ApfParams, hapf.AStarParams, hapf.NavfnParams):
         assert {s[0] for s in cls._parameters} <= set(planners.parameters())
     assert {"fields", "potential"} <= set(planners.parameters())
 

@@ -1,0 +1,223 @@
+#include "hapf/navfn.hpp"
+
+#include "hapf/budget.hpp"
+#include "hapf/checked_potential.hpp"
+#include "hapf/distance_transform.hpp"
+#include "hapf/memory.hpp"
+#include "hapf/open_list.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace hapf {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Step 1: Dijkstra from the goal over predecessors. Returns the status of the field:
+// REACHED when it is complete, or the budget's status.
+template <CostModel Model>
+PlanStatus cost_to_goal(const GridGraph& graph, const double* pot, double lambda, Index goal_id,
+                        const Budget& budget, double* g, std::int64_t& expansions) {
+  std::vector<std::uint8_t> done(static_cast<std::size_t>(graph.rows() * graph.cols()), 0);
+  RadixHeap open;  // Dijkstra's popped keys never decrease
+  open.reserve(1024);
+  g[goal_id] = 0.0;
+  open.push(open_entry(0.0, 0.0, static_cast<std::uint32_t>(goal_id)));
+  const Index cols = graph.cols();
+  while (!open.empty()) {
+    const Index v = open.pop().cell();
+    if (done[static_cast<std::size_t>(v)]) continue;  // a superseded entry
+    if (const auto spent = budget.exhausted(expansions)) return *spent;
+    done[static_cast<std::size_t>(v)] = 1;
+    ++expansions;
+    const double g_v = g[v];
+    graph.for_each_predecessor(v, v / cols, v % cols, [&](int k, Index u, Index, Index) {
+      if (done[static_cast<std::size_t>(u)]) return;
+      const double through = g_v + edge_cost<Model>(kMoves[k].length, lambda, pot[u], pot[v]);
+      if (through < g[u]) {
+        g[u] = through;
+        open.push(open_entry(through, through, static_cast<std::uint32_t>(u)));
+      }
+    });
+  }
+  return PlanStatus::REACHED;
+}
+
+// The lowest neighbour by step cost plus field (NEIGHBOUR) or by field alone (NavFn's
+// fallback); -1 when no neighbour has a finite field.
+template <typename Score>
+Index best_neighbour(const GridGraph& graph, Index id, Score score) {
+  Index best = -1;
+  double best_value = kInf;
+  graph.for_each_successor(id, id / graph.cols(), id % graph.cols(), [&](int k, Index next, Index, Index) {
+    const double value = score(k, next);
+    if (value < best_value) {  // strict: ties go to the first move
+      best_value = value;
+      best = next;
+    }
+  });
+  return best;
+}
+
+// g at a real position by bilinear interpolation, or NaN when a cell of the four is not finite.
+double interpolate(const FieldArray& g, double r, double c) {
+  const Index r0 = static_cast<Index>(std::floor(r));
+  const Index c0 = static_cast<Index>(std::floor(c));
+  const Index r1 = std::min<Index>(r0 + 1, g.rows() - 1);
+  const Index c1 = std::min<Index>(c0 + 1, g.cols() - 1);
+  if (r0 < 0 || c0 < 0) return std::numeric_limits<double>::quiet_NaN();
+  const double a = g(r0, c0), b = g(r0, c1), d = g(r1, c0), e = g(r1, c1);
+  if (!(std::isfinite(a) && std::isfinite(b) && std::isfinite(d) && std::isfinite(e))) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const double tr = r - static_cast<double>(r0), tc = c - static_cast<double>(c0);
+  return (1 - tr) * ((1 - tc) * a + tc * b) + tr * ((1 - tc) * d + tc * e);
+}
+
+}  // namespace
+
+NavfnResult plan_navfn(OccupancyView occupancy, FieldView potential, const Cell& start,
+                       const Cell& goal, const NavfnParams& params) {
+  params.validate();
+  require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
+  require_in_bounds(occupancy.rows(), occupancy.cols(), start, "start");
+  require_in_bounds(occupancy.rows(), occupancy.cols(), goal, "goal");
+  require_memory(occupancy.rows(), occupancy.cols(), 8.0 + 1.0 + 8.0, "plan_navfn");
+  OccupancyArray occ_storage;
+  FieldArray pot_storage;
+  const OccupancyMap occ = packed_view(occupancy, occ_storage);
+  const CheckedPotential checked = CheckedPotential::check(occ, packed_view(potential, pot_storage));
+  const GridGraph graph(occ, params.connectivity, params.corner_cutting);
+  NavfnResult result;
+  result.cost = kInf;
+  result.length = kInf;
+  result.expansions = 0;
+  result.iterations = 0;
+  if (occ(start.row, start.col) != 0) {
+    result.status = PlanStatus::START_BLOCKED;
+    return result;
+  }
+  if (occ(goal.row, goal.col) != 0) {
+    result.status = PlanStatus::GOAL_BLOCKED;
+    return result;
+  }
+
+  // Step 1: the field.
+  result.cost_to_goal = FieldArray::Constant(occ.rows(), occ.cols(), kInf);
+  double* g = result.cost_to_goal.data();
+  const double* pot = checked.view().data();
+  const double lambda = params.potential_weight;
+  const Budget budget = Budget::expansions(params.max_expansions, params.time_limit);
+  std::int64_t expansions = 0;
+  const PlanStatus field = with_cost_model(params.cost_model, [&](auto tag) {
+    constexpr CostModel kModel = decltype(tag)::value;
+    return cost_to_goal<kModel>(graph, pot, lambda, graph.id(goal), budget, g, expansions);
+  });
+  result.expansions = expansions;
+  if (field != PlanStatus::REACHED) {
+    result.status = field;
+    return result;
+  }
+  const Index start_id = graph.id(start);
+  const Index goal_id = graph.id(goal);
+  if (!std::isfinite(g[start_id])) {
+    result.status = PlanStatus::NO_PATH;
+    return result;
+  }
+
+  // Step 2: the descent. g falls by at least a step's length at every neighbour step, so
+  // a descent ends within as many steps as there are cells; the bound is a guard.
+  std::vector<Eigen::RowVector2d> route{{static_cast<double>(start.row), static_cast<double>(start.col)}};
+  std::int64_t steps = 0;
+  const std::int64_t max_steps = 4 * occ.rows() * occ.cols();
+  const auto step_to = [&](Index id) {
+    route.emplace_back(static_cast<double>(id / graph.cols()), static_cast<double>(id % graph.cols()));
+    ++steps;
+  };
+  PlanStatus status = PlanStatus::REACHED;
+  if (params.descent == NavfnDescent::NEIGHBOUR) {
+    for (Index u = start_id; u != goal_id && status == PlanStatus::REACHED;) {
+      const Index next = with_cost_model(params.cost_model, [&](auto tag) {
+        constexpr CostModel kModel = decltype(tag)::value;
+        return best_neighbour(graph, u, [&](int k, Index v) {
+          return edge_cost<kModel>(kMoves[k].length, lambda, pot[u], pot[v]) + g[v];
+        });
+      });
+      if (next < 0 || steps >= max_steps) status = PlanStatus::MAX_ITERATIONS;  // cannot happen on an exact field
+      else step_to(u = next);
+    }
+  } else {
+    Eigen::RowVector2d p = route.back();
+    Index cell = start_id;
+    const double h = params.gradient_step;
+    while (cell != goal_id && status == PlanStatus::REACHED) {
+      if (steps >= max_steps) {
+        status = PlanStatus::MAX_ITERATIONS;
+        break;
+      }
+      // Central differences of the interpolated field, half a step apart.
+      const double here = interpolate(result.cost_to_goal, p(0), p(1));
+      const double gr = interpolate(result.cost_to_goal, p(0) + 0.5, p(1)) -
+                        interpolate(result.cost_to_goal, p(0) - 0.5, p(1));
+      const double gc = interpolate(result.cost_to_goal, p(0), p(1) + 0.5) -
+                        interpolate(result.cost_to_goal, p(0), p(1) - 0.5);
+      const double norm = std::hypot(gr, gc);
+      bool moved = false;
+      if (std::isfinite(here) && std::isfinite(norm) && norm > 0.0) {
+        const Eigen::RowVector2d next = p - h * Eigen::RowVector2d(gr, gc) / norm;
+        const Index nr = static_cast<Index>(std::lround(next(0)));
+        const Index nc = static_cast<Index>(std::lround(next(1)));
+        const double there = interpolate(result.cost_to_goal, next(0), next(1));
+        // A step must descend, and it and its samples every quarter step must lie on free
+        // cells that reach the goal (so that it cannot clip an obstacle's corner).
+        const auto reaches = [&](const Eigen::RowVector2d& q) {
+          const Index qr = static_cast<Index>(std::lround(q(0)));
+          const Index qc = static_cast<Index>(std::lround(q(1)));
+          return in_bounds(occ.rows(), occ.cols(), {qr, qc}) && std::isfinite(g[qr * graph.cols() + qc]);
+        };
+        bool clear = std::isfinite(there) && there < here;
+        for (double t : {0.25, 0.5, 0.75, 1.0}) clear = clear && reaches(p + t * (next - p));
+        if (clear) {
+          p = next;
+          cell = nr * graph.cols() + nc;
+          route.push_back(p);
+          ++steps;
+          moved = true;
+        }
+      }
+      if (!moved) {  // NavFn's fallback: the lowest neighbour of the nearest cell
+        const Index next = best_neighbour(graph, cell, [&](int, Index v) { return g[v]; });
+        if (next < 0 || !(g[next] < g[cell])) {
+          status = PlanStatus::MAX_ITERATIONS;
+          break;
+        }
+        // Back to the cell's centre first: from there a graph move keeps the corner rule.
+        const Eigen::RowVector2d centre(static_cast<double>(cell / graph.cols()),
+                                        static_cast<double>(cell % graph.cols()));
+        if (p != centre) route.push_back(centre);
+        step_to(cell = next);
+        p = route.back();
+      }
+    }
+    const Eigen::RowVector2d target(static_cast<double>(goal.row), static_cast<double>(goal.col));
+    if (status == PlanStatus::REACHED && route.back() != target) route.push_back(target);
+  }
+  result.iterations = steps;
+  result.status = status;
+  if (status != PlanStatus::REACHED) return result;
+  result.cost = g[start_id];
+  result.path.resize(static_cast<Index>(route.size()), 2);
+  for (std::size_t i = 0; i < route.size(); ++i) result.path.row(static_cast<Index>(i)) = route[i];
+  result.length = 0.0;
+  for (Index i = 1; i < result.path.rows(); ++i) {
+    result.length += (result.path.row(i) - result.path.row(i - 1)).norm();
+  }
+  if (params.compute_metrics) {
+    result.metrics = path_metrics(result.path, distance_transform(occ), checked.view());
+  }
+  return result;
+}
+
+}  // namespace hapf
