@@ -16,6 +16,7 @@ pybind11_add_module(hapf_cpp
   src/bind_nav2_costs.cpp
   src/bind_reachability.cpp
   src/bind_navfn.cpp
+  src/bind_path_smoothing.cpp
 )
 target_include_directories(hapf_cpp PRIVATE src)
 target_link_libraries(hapf_cpp PRIVATE hapf::core)

@@ -345,3 +345,47 @@ def plan_navfn(
     goal: Cell,
     params: Optional[NavfnParams] = None,
 ) -> NavfnResult: ...
+
+class SmoothParams:
+    min_clearance: float
+    spacing: float
+    iterations: int
+    smooth_weight: float
+    data_weight: float
+    def __init__(
+        self,
+        *,
+        min_clearance: float = -1.0,
+        spacing: float = 0.5,
+        iterations: int = 100,
+        smooth_weight: float = 0.3,
+        data_weight: float = 0.0,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class SmoothResult:
+    @property
+    def path(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def before(self) -> PathMetrics: ...
+    @property
+    def after(self) -> PathMetrics: ...
+    @property
+    def min_clearance(self) -> float: ...
+    @property
+    def shortcut_points(self) -> int: ...
+
+def smooth_path(
+    path: npt.ArrayLike,
+    distance: npt.ArrayLike,
+    *,
+    potential: Optional[npt.ArrayLike] = None,
+    params: Optional[SmoothParams] = None,
+    min_clearance: Optional[float] = None,
+    spacing: float = 0.5,
+    iterations: int = 100,
+    smooth_weight: float = 0.3,
+    data_weight: float = 0.0,
+) -> SmoothResult: ...

@@ -12,6 +12,7 @@ add_library(hapf_core STATIC
   src/nav2_costs.cpp
   src/reachability.cpp
   src/navfn.cpp
+  src/path_smoothing.cpp
   src/parallel.cpp
   src/memory.cpp
 )

@@ -19,6 +19,7 @@ void bind_parallel(py::module_& m);
 void bind_nav2_costs(py::module_& m);
 void bind_reachability(py::module_& m);
 void bind_navfn(py::module_& m);
+void bind_path_smoothing(py::module_& m);
 }  // namespace hapf::py_bind
 
 PYBIND11_MODULE(hapf_cpp, m) {
@@ -47,4 +48,5 @@ PYBIND11_MODULE(hapf_cpp, m) {
   hapf::py_bind::bind_nav2_costs(m);
   hapf::py_bind::bind_reachability(m);
   hapf::py_bind::bind_navfn(m);
+  hapf::py_bind::bind_path_smoothing(m);
 }

@@ -27,6 +27,8 @@ from hapf_cpp import (
     PaperMap,
     PathMetrics,
     PlanStatus,
+    SmoothParams,
+    SmoothResult,
     compute_fields,
     distance_transform,
     get_memory_limit,
@@ -43,6 +45,7 @@ from hapf_cpp import (
     reachable,
     set_memory_limit,
     set_num_threads,
+    smooth_path,
 )
 from hapf_cpp import __version__ as __version__
 
@@ -69,6 +72,8 @@ __all__ = [
     "PathMetrics",
     "Plan",
     "PlanStatus",
+    "SmoothParams",
+    "SmoothResult",
     "compute_fields",
     "distance_transform",
     "get_memory_limit",
@@ -89,4 +94,5 @@ __all__ = [
     "save_map",
     "set_memory_limit",
     "set_num_threads",
+    "smooth_path",
 ]

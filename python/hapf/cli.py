@@ -132,7 +132,7 @@ def _reproduce(args: argparse.Namespace) -> int:
 
 def _plan_options(args: argparse.Namespace) -> dict[str, Any]:
     """The options of hapf.plan given on the command line: tolerances and snapping."""
-    options: dict[str, Any] = {"snap_start": args.snap_start}
+    options: dict[str, Any] = {"snap_start": args.snap_start, "smooth": args.smooth}
     if args.tolerance is not None:
         options["goal_tolerance"] = args.tolerance
     if args.tolerance_m is not None:
@@ -186,6 +186,9 @@ def _plan(args: argparse.Namespace) -> int:
             moved += f", start snapped to {plan.start}"
         if plan.goal_adjusted:
             moved += f", goal within tolerance at {plan.goal}"
+        if plan.smoothing is not None:
+            moved += (f", smoothed: turning {plan.smoothing.before.smoothness:.1f} -> "
+                      f"{plan.smoothing.after.smoothness:.1f} rad")
         print(f"{row['variant']} on {args.map} {plan.requested_start} -> {plan.requested_goal}: "
               f"{row['status']}{moved}, length {length} cells, min clearance {clearance}, "
               f"{row['time_ms']:.1f} ms")
@@ -308,6 +311,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--snap-start", dest="snap_start", action="store_true",
                    help="a start in an obstacle or its inflation steps out to the nearest free "
                         "cell")
+    p.add_argument("--smooth", action="store_true",
+                   help="shortcut and smooth the path, never closer to an obstacle than it was")
     p.add_argument("--method", choices=planners.methods(), default="hybrid",
                    help="; ".join(f"{n}: {planners.get(n).summary}" for n in planners.methods()))
     p.add_argument("--param", type=_param, action="append", metavar="NAME=VALUE",

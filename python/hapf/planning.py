@@ -38,6 +38,7 @@ class Plan:
     requested_goal: Cell
     method: str
     result: Any  # the planner's own result (cost, metrics, counters), or None if none ran
+    smoothing: hapf_cpp.SmoothResult | None = None  # with smooth=True: before/after metrics
 
     @property
     def start_snapped(self) -> bool:
@@ -127,6 +128,8 @@ def plan(
     goal_tolerance: float | None = None,
     goal_tolerance_m: float | None = None,
     snap_start: bool = False,
+    smooth: bool = False,
+    smooth_params: hapf_cpp.SmoothParams | None = None,
 ) -> Plan:
     """Plan on ``grid`` with the registered ``method`` (:func:`hapf.planners.methods`).
 
@@ -137,6 +140,9 @@ def plan(
     START_IN_INFLATION / GOAL_IN_INFLATION. ``goal_tolerance`` (cells, or
     ``goal_tolerance_m``; default 0) and ``snap_start`` (default False) are Nav2's
     tolerant start and goal; the defaults keep START_BLOCKED and GOAL_BLOCKED.
+    ``smooth`` shortcuts and smooths a reached path (:func:`hapf.smooth_path` on the map's
+    distance transform, ``smooth_params`` or the defaults: never closer to an obstacle
+    than the raw path); ``.smoothing`` then holds the metrics before and after.
     """
     planner = planners.get(method)
     first = _cell(grid, start, start_xy, "start")
@@ -198,6 +204,11 @@ def plan(
             result = planner.plan(grid, used_start, used_goal, values)
             status = result.status
     path = np.asarray(result.path) if result is not None else np.zeros((0, 2), np.int64)
+    smoothing = None
+    if smooth and status == S.REACHED:
+        smoothing = hapf_cpp.smooth_path(path, hapf_cpp.distance_transform(obstacle),
+                                         params=smooth_params or hapf_cpp.SmoothParams())
+        path = np.asarray(smoothing.path)
     return Plan(status=status, path=path, path_xy=grid.cells_to_world(path.reshape(-1, 2)),
                 start=used_start, goal=used_goal, requested_start=first, requested_goal=last,
-                method=method, result=result)
+                method=method, result=result, smoothing=smoothing)

@@ -22,6 +22,7 @@ add_executable(hapf_tests
   test_nav2_costs.cpp
   test_reachability.cpp
   test_navfn.cpp
+  test_path_smoothing.cpp
 )
 target_link_libraries(hapf_tests PRIVATE hapf::core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(hapf_tests DISCOVERY_TIMEOUT 60)

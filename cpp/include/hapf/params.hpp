@@ -48,6 +48,12 @@ inline const Rule count_limit{">= 0 (0: no limit)", [](double v) { return v >= 0
 /// A time limit in seconds, 0 meaning none.
 inline const Rule seconds_limit{
     "finite and >= 0 (0: no limit)", [](double v) { return std::isfinite(v) && v >= 0.0; }, {}};
+/// A clearance in cells, or -1 for "the input's own".
+inline const Rule clearance_or_own{
+    "finite and >= 0, or -1 (the input's own)",
+    [](double v) { return v == -1.0 || (std::isfinite(v) && v >= 0.0); }, {}};
+/// A weight in [0, 1].
+inline const Rule unit_interval{"in [0, 1]", [](double v) { return v >= 0.0 && v <= 1.0; }, {}};
 /// 4 or 8 neighbours.
 inline const Rule connectivity{"4 or 8", [](double v) { return v == 4.0 || v == 8.0; }, {4.0, 8.0}};
 }  // namespace rules
