@@ -1,5 +1,6 @@
-"""Write every built-in map to maps/ as a ROS map_server pair (YAML + PGM) and a MovingAI
-scenario file with its start, goal and optimal 8-connected length (lambda 0).
+"""Write every built-in map to maps/, and the trap suite of seed 0 to maps/traps/, as ROS
+map_server pairs (YAML + PGM) with a MovingAI scenario file each: its start, goal and
+optimal 8-connected length (lambda 0).
 
 Run from the repository root after installing hapf: ``python scripts/make_maps.py``.
 The files are committed; tests check that they equal the built-in maps.
@@ -13,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 import hapf
-from hapf import maps
+from hapf import maps, trap_maps
 
 
 def scenario_line(name: str, grid: hapf.GridMap, start, goal) -> str:
@@ -27,14 +28,20 @@ def scenario_line(name: str, grid: hapf.GridMap, start, goal) -> str:
     )
 
 
+def write(out: Path, name: str, grid: hapf.GridMap, start, goal) -> None:
+    """The YAML + PGM pair and the .scen of one map."""
+    print(maps.save_map(grid, out / f"{name}.yaml"))
+    scen = out / f"{name}.scen"
+    scen.write_text("version 1\n" + scenario_line(name, grid, start, goal) + "\n")
+    print(scen)
+
+
 def main() -> int:
     out = Path(__file__).resolve().parent.parent / "maps"
     for name in maps.BUILTIN_NAMES:
-        grid, start, goal = maps.builtin_map(name)
-        print(maps.save_map(grid, out / f"{name}.yaml"))
-        scen = out / f"{name}.scen"
-        scen.write_text("version 1\n" + scenario_line(name, grid, start, goal) + "\n")
-        print(scen)
+        write(out, name, *maps.builtin_map(name))
+    for trap in trap_maps.trap_suite(0):
+        write(out / "traps", trap.family, trap.grid, trap.start, trap.goal)
     return 0
 
 

@@ -21,6 +21,7 @@ import hapf_cpp
 from hapf import movingai, ros_maps
 from hapf.builtin_maps import BUILTIN_NAMES, builtin_map
 from hapf.files import atomic_write
+from hapf.trap_maps import trap_suite
 
 #: What a cell between the ROS free and occupied thresholds becomes.
 UNKNOWN_CHOICES = ros_maps.UNKNOWN_CHOICES
@@ -255,4 +256,4 @@ def resolve_map(
 
 
 __all__ = ["BUILTIN_NAMES", "atomic_write", "builtin_map", "load_costmap", "load_map",
-           "load_scenarios", "resolve_map", "save_map"]
+           "load_scenarios", "resolve_map", "save_map", "trap_suite"]
