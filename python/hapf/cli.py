@@ -19,6 +19,7 @@ EXAMPLES = {
             "         hapf plan maps/narrow.yaml --start 20,10 --goal 80,140 --json",
     "fields": "example: hapf fields map1 --preset table1 --out results/fields",
     "scenarios": "example: hapf scenarios ../shared/benchmarks/movingai/scen/arena2.map.scen",
+    "study": "example: hapf study --out study --pairs 5",
     "sweep": "example: hapf sweep --maps map1 map2 --methods apf hybrid "
              "--param potential_weight=0,0.5,1 --out sweep.csv\n"
              "         hapf sweep --maps map1 --engine dask --scheduler tcp://127.0.0.1:8786",
@@ -274,6 +275,17 @@ def _sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def _study(args: argparse.Namespace) -> int:
+    from hapf import study
+
+    for path in study.run_study(args.out, seed=args.seed, pairs_per_map=args.pairs,
+                                families=args.families, workers=args.workers,
+                                engine=args.engine, scheduler=args.scheduler,
+                                progress=not args.quiet):
+        print(path)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser for ``hapf`` and its subcommands."""
     from hapf import builtin_maps, planners, sweeps
@@ -369,6 +381,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--resume", action="store_true",
                    help="keep the rows an interrupted sweep into --out finished; run the rest")
     p.set_defaults(run=_sweep)
+
+    from hapf import trap_maps
+
+    p = sub.add_parser("study", help="every method on the trap suite: success, quality, figures",
+                       epilog=EXAMPLES["study"], formatter_class=fmt,
+                       description="Run every method on N start/goal pairs of every trap map "
+                                   "and write rows, a summary with Wilson intervals, figures "
+                                   "and results.md.")
+    p.add_argument("--out", type=Path, default=Path("study"), help="output folder")
+    p.add_argument("--seed", type=int, default=0, help="the trap suite's seed")
+    p.add_argument("--pairs", type=int, default=5, help="start/goal pairs per map")
+    p.add_argument("--families", nargs="+", choices=trap_maps.FAMILIES,
+                   help="a subset of the families (default: all)")
+    p.add_argument("--workers", type=int, help="processes (default: every core)")
+    p.add_argument("--engine", choices=sweeps.ENGINES, default="processes")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="with --engine dask")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=_study)
     return parser
 
 

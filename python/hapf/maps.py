@@ -21,7 +21,7 @@ import hapf_cpp
 from hapf import movingai, ros_maps
 from hapf.builtin_maps import BUILTIN_NAMES, builtin_map
 from hapf.files import atomic_write
-from hapf.trap_maps import trap_suite
+from hapf.trap_maps import trap_map, trap_suite
 
 #: What a cell between the ROS free and occupied thresholds becomes.
 UNKNOWN_CHOICES = ros_maps.UNKNOWN_CHOICES
@@ -238,10 +238,17 @@ def _load_ros(path: Path, unknown: str) -> hapf_cpp.GridMap:
 def resolve_map(
     spec: str,
 ) -> tuple[hapf_cpp.GridMap, tuple[int, int] | None, tuple[int, int] | None]:
-    """(grid, start, goal) of a built-in name or a map file; start and goal come from a
-    built-in map or the first row of a ``.scen`` beside the file (else None)."""
+    """(grid, start, goal) of a built-in name, a trap map ``trap:<family>:<seed>`` or a map
+    file; start and goal come from the map or the first row of a ``.scen`` beside the file
+    (else None)."""
     if spec in BUILTIN_NAMES:
         return builtin_map(spec)
+    if spec.startswith("trap:"):
+        _, family, seed = [*spec.split(":"), "0"][:3]
+        if not seed.isdigit():
+            raise ValueError(f"{spec}: a trap map is trap:<family>:<seed>, the seed a number")
+        trap = trap_map(family, int(seed))
+        return trap.grid, trap.start, trap.goal
     path = Path(spec)
     if not path.is_file():
         raise ValueError(f"{spec}: neither a built-in map ({', '.join(BUILTIN_NAMES)}) "

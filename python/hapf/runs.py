@@ -23,8 +23,8 @@ Cell = tuple[int, int]
 
 #: Columns of a result row, in order.
 COLUMNS = ("map", "method", "variant", "start", "goal", "status", "reached", "path_length",
-           "min_clearance", "mean_clearance", "smoothness", "potential_cost", "iterations",
-           "expansions", "time_ms", "params")
+           "min_clearance", "mean_clearance", "smoothness", "potential_cost", "collision_free",
+           "iterations", "expansions", "time_ms", "params")
 
 
 @dataclass
@@ -94,6 +94,7 @@ def run(
         "mean_clearance": metrics.mean_clearance if metrics else None,
         "smoothness": metrics.smoothness if metrics else None,
         "potential_cost": metrics.potential_cost if metrics else None,
+        "collision_free": metrics.collision_free if metrics else None,
         # A counter the planner does not keep (a search's steps, a descent's expansions) is None.
         "iterations": result.iterations if result is not None else None,
         "expansions": result.expansions if result is not None else None,

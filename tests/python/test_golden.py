@@ -147,7 +147,10 @@ def test_movingai_rows_unchanged(golden: dict[str, Any], recorded: dict[str, Any
 
 
 def test_paper_rows_unchanged(golden: dict[str, Any], recorded: dict[str, Any]) -> None:
-    assert recorded["paper_rows"] == golden["paper_rows"]
+    """Every column the golden rows have is unchanged; columns added later may follow."""
+    assert len(recorded["paper_rows"]) == len(golden["paper_rows"])
+    for got, want in zip(recorded["paper_rows"], golden["paper_rows"]):
+        assert {k: got[k] for k in want} == want
 
 
 def test_golden_covers_every_outcome_kind(golden: dict[str, Any]) -> None:

@@ -1,0 +1,240 @@
+"""The study on trap maps: every method on the trap suite, success with its confidence,
+path quality against the optimum, and what the rows show.
+
+:func:`run_study` draws N start/goal pairs per map of :func:`hapf.maps.trap_suite` (the
+map's own pair first, then seeded random free cells; only pairs that plain A* can reach
+count), runs every method variant on every pair through the sweep engine (processes or
+Dask, with progress), and writes:
+
+- ``rows.csv`` / ``rows.json``: one row per run;
+- ``summary.csv`` / ``summary.json``: per method variant, the success rate with its
+  Wilson 95 % interval, path length over the optimal (plain A*) length, min and mean
+  clearance, smoothness and time, overall and per family;
+- ``success_by_family.png`` and ``length_vs_clearance.png``;
+- ``results.md``: the table, and sentences each decided from the rows.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import statistics
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import hapf_cpp
+from hapf import planners, trap_maps
+from hapf.sweeps import Task, sweep
+from hapf.tables import markdown_table, write_rows, write_text
+
+#: The method variants of the study: (method, params), every registered planner.
+VARIANTS: tuple[tuple[str, dict[str, Any]], ...] = (
+    ("apf", {}),
+    ("astar", {}),
+    ("navfn", {}),
+    ("navfn", {"descent": "gradient"}),
+    ("hybrid", {"cost_model": "additive", "potential": "total"}),
+    ("hybrid", {"cost_model": "length_weighted", "potential": "total"}),
+    ("hybrid", {"cost_model": "trapezoid", "potential": "total"}),
+    ("hybrid", {"cost_model": "length_weighted", "potential": "repulsive"}),
+)
+
+
+def wilson_interval(
+    successes: int, trials: int, z: float = 1.959963984540054
+) -> tuple[float, float]:
+    """The Wilson score interval of a success rate (95 % by default); (0, 1) for no trials."""
+    if trials == 0:
+        return 0.0, 1.0
+    p = successes / trials
+    centre = (p + z * z / (2 * trials)) / (1 + z * z / trials)
+    spread = math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials))
+    half = z * spread / (1 + z * z / trials)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+Pair = tuple[tuple[int, int], tuple[int, int]]
+
+
+def study_pairs(trap: trap_maps.TrapMap, count: int, seed: int) -> list[Pair]:
+    """The map's own pair, then seeded random pairs of free cells that A* connects."""
+    pairs = [(trap.start, trap.goal)]
+    occupancy = np.asarray(trap.grid.occupancy)
+    free = np.argwhere(~occupancy)
+    rng = np.random.default_rng([seed, trap_maps.FAMILIES.index(trap.family), 7])
+    for _ in range(100 * count):
+        if len(pairs) >= count:
+            break
+        a, b = (tuple(int(v) for v in free[i]) for i in rng.integers(len(free), size=2))
+        if a != b and hapf_cpp.reachable(occupancy, a)[b]:
+            pairs.append((a, b))
+    return pairs[:count]
+
+
+def study_tasks(seed: int = 0, pairs_per_map: int = 5,
+                families: Sequence[str] | None = None,
+                variants: Sequence[tuple[str, dict[str, Any]]] = VARIANTS) -> list[Task]:
+    """Every (map, pair, variant) of the study, maps named ``trap:<family>:<seed>``."""
+    for method, _ in variants:
+        planners.get(method)
+    tasks = []
+    for family in families or trap_maps.FAMILIES:
+        trap = trap_maps.trap_map(family, seed)
+        spec = f"trap:{family}:{seed}"
+        for start, goal in study_pairs(trap, pairs_per_map, seed):
+            for method, params in variants:
+                tasks.append(Task(spec, start, goal, method, tuple(sorted(params.items()))))
+    return tasks
+
+
+def _family(row: dict[str, Any]) -> str:
+    return row["map"].split(":")[1]
+
+
+def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per variant (and per variant and family): success with its Wilson interval, and the
+    means of length over the optimum, clearance and smoothness over the successes."""
+    optimal = {(r["map"], tuple(r["start"]), tuple(r["goal"])): r["path_length"]
+               for r in rows if r["method"] == "astar" and r["reached"]}
+    groups: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for r in rows:
+        if (r["map"], tuple(r["start"]), tuple(r["goal"])) not in optimal:
+            continue  # a pair A* cannot reach does not count
+        for family in ("all", _family(r)):
+            groups.setdefault((r["variant"], family), []).append(r)
+    out = []
+    for (variant, family), group in groups.items():
+        won = [r for r in group if r["reached"]]
+        low, high = wilson_interval(len(won), len(group))
+
+        def mean(key: str, values: list[dict[str, Any]] = won) -> float | None:
+            return statistics.fmean(r[key] for r in values) if values else None
+
+        out.append({
+            "variant": variant, "family": family, "runs": len(group), "successes": len(won),
+            "success_rate": len(won) / len(group), "success_low": low, "success_high": high,
+            "length_ratio": statistics.fmean(
+                r["path_length"] / optimal[(r["map"], tuple(r["start"]), tuple(r["goal"]))]
+                for r in won) if won else None,
+            "min_clearance": mean("min_clearance"), "mean_clearance": mean("mean_clearance"),
+            "smoothness": mean("smoothness"),
+            "time_ms": statistics.median(r["time_ms"] for r in group),
+            "collision_free": all(r["collision_free"] for r in won),
+        })
+    return out
+
+
+def findings(summary: Sequence[dict[str, Any]]) -> list[str]:
+    """Sentences on what the summary shows, each decided from it."""
+    overall = {s["variant"]: s for s in summary if s["family"] == "all"}
+    out = []
+    for name in sorted(overall):
+        s = overall[name]
+        out.append(f"{name} reaches {s['successes']} of {s['runs']} reachable pairs "
+                   f"({100 * s['success_rate']:.0f} %, 95 % interval "
+                   f"{100 * s['success_low']:.0f}-{100 * s['success_high']:.0f} %).")
+    complete = [n for n, s in overall.items() if s["successes"] == s["runs"]]
+    if complete:
+        out.append(f"Reaching every reachable pair: {', '.join(sorted(complete))}.")
+    apf = overall.get("apf")
+    if apf:
+        trapped = sorted({s["family"] for s in summary
+                          if s["variant"] == "apf" and s["family"] != "all"
+                          and s["success_rate"] < 1.0})
+        out.append(f"APF fails somewhere on {len(trapped)} of {len(trap_maps.FAMILIES)} "
+                   f"families: {', '.join(trapped) or 'none'}.")
+    collided = [n for n, s in overall.items() if not s["collision_free"]]
+    out.append("Every reported success is collision-free." if not collided
+               else f"Successes that collide: {', '.join(sorted(collided))}.")
+    won = [s for s in overall.values() if s["min_clearance"] is not None and s["runs"]]
+    if won:
+        safest = max(won, key=lambda s: s["min_clearance"])
+        shortest = min(won, key=lambda s: s["length_ratio"])
+        out.append(f"The most clearance is {safest['variant']}'s ({safest['min_clearance']:.1f} "
+                   f"cells on average), the shortest paths {shortest['variant']}'s "
+                   f"({shortest['length_ratio']:.3f} times the optimum).")
+    return out
+
+
+TABLE = (("method", "variant"), ("success", "success_rate"), ("95 % low", "success_low"),
+         ("95 % high", "success_high"), ("length / optimal", "length_ratio"),
+         ("min clear.", "min_clearance"), ("mean clear.", "mean_clearance"),
+         ("smoothness", "smoothness"), ("time (ms)", "time_ms"))
+
+
+def _figures(summary: Sequence[dict[str, Any]], out: Path) -> list[Path]:
+    import matplotlib.pyplot as plt
+
+    from hapf.plotting import save_figure
+
+    variants = sorted({s["variant"] for s in summary})
+    families = [f for f in trap_maps.FAMILIES if any(s["family"] == f for s in summary)]
+    rate = {(s["variant"], s["family"]): s["success_rate"] for s in summary}
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    image = ax.imshow([[rate.get((v, f), np.nan) for f in families] for v in variants],
+                      vmin=0, vmax=1, cmap="viridis", aspect="auto")
+    ax.set_xticks(range(len(families)), families, rotation=30, ha="right")
+    ax.set_yticks(range(len(variants)), variants)
+    fig.colorbar(image, ax=ax, label="success rate")
+    ax.set_title("Success rate by family and method (reachable pairs only)")
+    paths = [save_figure(fig, out / "success_by_family.png")]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for s in summary:
+        if s["family"] == "all" and s["length_ratio"] is not None:
+            ax.plot(s["min_clearance"], s["length_ratio"], "o")
+            ax.annotate(s["variant"], (s["min_clearance"], s["length_ratio"]), fontsize=7)
+    ax.set_xlabel("mean minimum clearance (cells)")
+    ax.set_ylabel("path length / optimal length")
+    ax.set_title("The clearance-length trade-off on the trap suite")
+    paths.append(save_figure(fig, out / "length_vs_clearance.png"))
+    return paths
+
+
+def run_study(
+    out_dir: str | os.PathLike[str],
+    *,
+    seed: int = 0,
+    pairs_per_map: int = 5,
+    families: Sequence[str] | None = None,
+    variants: Sequence[tuple[str, dict[str, Any]]] = VARIANTS,
+    **sweep_options: Any,
+) -> list[Path]:
+    """Run the study into ``out_dir`` and return the files written.
+
+    ``sweep_options`` go to :func:`hapf.sweeps.sweep` (``workers``, ``engine``,
+    ``scheduler``, ``progress``).
+    """
+    out = Path(out_dir)
+    tasks = study_tasks(seed, pairs_per_map, families, variants)
+    rows = list(sweep(tasks, **sweep_options))
+    summary = summarize(rows)
+    written = write_rows(rows, out / "rows")
+    for suffix, text in ((".json", json.dumps(summary, indent=1)), (".csv", _summary_csv(summary))):
+        written.append(write_text(text, out / f"summary{suffix}"))
+    written += _figures(summary, out)
+    overall = sorted((s for s in summary if s["family"] == "all"), key=lambda s: s["variant"])
+    lines = ["# Study on the trap suite", "",
+             f"Seed {seed}, {pairs_per_map} start/goal pairs per map, "
+             f"{len({r['map'] for r in rows})} maps, {len(rows)} runs. Only pairs that plain A* "
+             "reaches count. Length is over the optimal (plain A*) length; clearances in cells; "
+             "times vary between runs.", "", *markdown_table(overall, TABLE), "",
+             "## What it shows", ""]
+    lines += [f"- {sentence}" for sentence in findings(summary)]
+    written.append(write_text("\n".join(lines) + "\n", out / "results.md"))
+    return written
+
+
+def _summary_csv(summary: Sequence[dict[str, Any]]) -> str:
+    import csv
+    import io
+
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=list(summary[0]) if summary else ["variant"],
+                            lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(summary)
+    return buffer.getvalue()
