@@ -150,13 +150,20 @@ def findings(summary: Sequence[dict[str, Any]]) -> list[str]:
     collided = [n for n, s in overall.items() if not s["collision_free"]]
     out.append("Every reported success is collision-free." if not collided
                else f"Successes that collide: {', '.join(sorted(collided))}.")
-    won = [s for s in overall.values() if s["min_clearance"] is not None and s["runs"]]
-    if won:
-        safest = max(won, key=lambda s: s["min_clearance"])
-        shortest = min(won, key=lambda s: s["length_ratio"])
-        out.append(f"The most clearance is {safest['variant']}'s ({safest['min_clearance']:.1f} "
-                   f"cells on average), the shortest paths {shortest['variant']}'s "
-                   f"({shortest['length_ratio']:.3f} times the optimum).")
+    # Quality compares like with like: only methods that reach every pair, on the same pairs.
+    fair = [overall[n] for n in complete if overall[n]["min_clearance"] is not None]
+    if len(fair) > 1:
+        safest = max(fair, key=lambda s: s["min_clearance"])
+        shortest = min(fair, key=lambda s: s["length_ratio"])
+        out.append(f"Among the methods that reach every pair, {safest['variant']} keeps the most "
+                   f"clearance ({safest['min_clearance']:.1f} cells on average) and "
+                   f"{shortest['variant']} has the shortest paths "
+                   f"({shortest['length_ratio']:.3f} times the 8-connected optimum).")
+    below = sorted(n for n, s in overall.items()
+                   if s["length_ratio"] is not None and s["length_ratio"] < 1.0)
+    if below:
+        out.append(f"{', '.join(below)} move at any angle, so their paths can be shorter than "
+                   "the optimum over 8-connected moves (a ratio below 1).")
     return out
 
 

@@ -42,6 +42,8 @@ def test_summary_counts_only_pairs_astar_reaches():
     sentences = study.findings(study.summarize(rows))
     assert "apf reaches 1 of 2 reachable pairs (50 %" in sentences[0]
     assert "Every reported success is collision-free." in sentences
+    # Quality is compared only among methods that reach every pair: here A* alone.
+    assert not any("keeps the most clearance" in s for s in sentences)
 
 
 def test_a_small_study_end_to_end(tmp_path):
