@@ -33,13 +33,7 @@ namespace hapf {
 
 /// The parameters of AStarParams: X(type, name, default, rule, doc) each (params.hpp).
 #define HAPF_ASTAR_PARAMS(X)                                                                      \
-  X(CostModel, cost_model, CostModel::LENGTH_WEIGHTED, rules::any,                               \
-    "Edge cost form: 'additive', 'length_weighted' or 'trapezoid'.")                             \
-  X(double, potential_weight, 1.0, rules::finite_non_negative,                                   \
-    "lambda, the weight of the potential in the edge cost (0: plain shortest paths).")           \
-  X(int, connectivity, 8, rules::connectivity, "4 or 8 neighbours.")                             \
-  X(bool, corner_cutting, false, rules::any,                                                     \
-    "Allow a diagonal step past blocked orthogonal neighbours (off: the MovingAI rule).")        \
+  HAPF_GRID_GRAPH_PARAMS(X)                                                                       \
   X(double, heuristic_weight, 1.0, rules::finite_at_least_one,                                   \
     ">= 1; above 1, weighted A*: cost at most this times the optimum.")                          \
   X(bool, record_expanded, false, rules::any, "Return the mask of expanded cells.")              \

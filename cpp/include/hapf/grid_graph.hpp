@@ -15,6 +15,7 @@
 
 #include "hapf/enum_names.hpp"
 #include "hapf/grid.hpp"
+#include "hapf/params.hpp"
 
 #include <cstdint>
 #include <type_traits>
@@ -38,6 +39,16 @@ struct EnumNames<CostModel> {
       {CostModel::TRAPEZOID, "trapezoid"},
   }};  ///< Every cost model with its name.
 };
+
+/// The parameters of every search over the grid graph, for its X-macro list (params.hpp).
+#define HAPF_GRID_GRAPH_PARAMS(X)                                                                 \
+  X(CostModel, cost_model, CostModel::LENGTH_WEIGHTED, rules::any,                               \
+    "Edge cost form: 'additive', 'length_weighted' or 'trapezoid'.")                             \
+  X(double, potential_weight, 1.0, rules::finite_non_negative,                                   \
+    "lambda, the weight of the potential in the edge cost (0: plain shortest paths).")           \
+  X(int, connectivity, 8, rules::connectivity, "4 or 8 neighbours.")                             \
+  X(bool, corner_cutting, false, rules::any,                                                     \
+    "Allow a diagonal step past blocked orthogonal neighbours (off: the MovingAI rule).")
 
 /// sqrt 2, the length of a diagonal step.
 inline constexpr double kSqrt2 = 1.41421356237309504880;

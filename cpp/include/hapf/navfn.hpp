@@ -46,13 +46,7 @@ struct EnumNames<NavfnDescent> {
 
 /// The parameters of NavfnParams: X(type, name, default, rule, doc) each (params.hpp).
 #define HAPF_NAVFN_PARAMS(X)                                                                      \
-  X(CostModel, cost_model, CostModel::LENGTH_WEIGHTED, rules::any,                               \
-    "Edge cost form: 'additive', 'length_weighted' or 'trapezoid'.")                             \
-  X(double, potential_weight, 1.0, rules::finite_non_negative,                                   \
-    "lambda, the weight of the potential in the edge cost (0: plain shortest paths).")           \
-  X(int, connectivity, 8, rules::connectivity, "4 or 8 neighbours.")                             \
-  X(bool, corner_cutting, false, rules::any,                                                     \
-    "Allow a diagonal step past blocked orthogonal neighbours (off: the MovingAI rule).")        \
+  HAPF_GRID_GRAPH_PARAMS(X)                                                                       \
   X(NavfnDescent, descent, NavfnDescent::NEIGHBOUR, rules::any,                                  \
     "'neighbour' (optimal, cell to cell) or 'gradient' (NavFn's interpolated descent).")         \
   X(double, gradient_step, 0.5, rules::finite_positive,                                          \
