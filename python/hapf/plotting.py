@@ -232,8 +232,8 @@ def plot_path(
     path = np.asarray(path, dtype=float)
     if path.ndim != 2 or path.shape[1] != 2:
         raise ValueError(f"path must have shape (N, 2), got {path.shape}")
-    ax.plot(path[:, 1], path[:, 0], "-", color=color, linewidth=2, label=label)
-    return ax
+    # plot_map's axes are x = col and y = row: the path's columns swapped.
+    return plot_path_xy(path[:, ::-1], ax=ax, color=color, label=label)
 
 
 def trajectory_figure(

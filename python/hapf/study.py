@@ -16,7 +16,6 @@ Dask, with progress), and writes:
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import statistics
@@ -220,8 +219,8 @@ def run_study(
     rows = list(sweep(tasks, **sweep_options))
     summary = summarize(rows)
     written = write_rows(rows, out / "rows")
-    for suffix, text in ((".json", json.dumps(summary, indent=1)), (".csv", _summary_csv(summary))):
-        written.append(write_text(text, out / f"summary{suffix}"))
+    written += write_rows(summary, out / "summary", columns=list(summary[0]) if summary else
+                          ["variant"])
     written += _figures(summary, out)
     overall = sorted((s for s in summary if s["family"] == "all"), key=lambda s: s["variant"])
     lines = ["# Study on the trap suite", "",
@@ -233,15 +232,3 @@ def run_study(
     lines += [f"- {sentence}" for sentence in findings(summary)]
     written.append(write_text("\n".join(lines) + "\n", out / "results.md"))
     return written
-
-
-def _summary_csv(summary: Sequence[dict[str, Any]]) -> str:
-    import csv
-    import io
-
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=list(summary[0]) if summary else ["variant"],
-                            lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(summary)
-    return buffer.getvalue()

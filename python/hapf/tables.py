@@ -14,15 +14,20 @@ from hapf.files import atomic_write
 from hapf.runs import COLUMNS
 
 
-def write_rows(rows: Sequence[dict[str, Any]], stem: str | os.PathLike[str]) -> list[Path]:
-    """Write rows as ``<stem>.csv`` and ``<stem>.json`` (atomically); return both paths."""
+def write_rows(
+    rows: Sequence[dict[str, Any]],
+    stem: str | os.PathLike[str],
+    columns: Sequence[str] = COLUMNS,
+) -> list[Path]:
+    """Write rows as ``<stem>.csv`` (the ``columns``, default a run row's) and ``<stem>.json``
+    (whole), atomically; return both paths."""
     stem = Path(stem)
     buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=list(COLUMNS), lineterminator="\n")
+    writer = csv.DictWriter(buffer, fieldnames=list(columns), lineterminator="\n")
     writer.writeheader()
     for r in rows:
         writer.writerow({k: json.dumps(v) if isinstance(v, (list, dict)) else v
-                         for k, v in r.items() if k in COLUMNS})
+                         for k, v in r.items() if k in columns})
     csv_path, json_path = stem.with_suffix(".csv"), stem.with_suffix(".json")
     atomic_write(csv_path, lambda f: f.write(buffer.getvalue().encode()))
     text = json.dumps(list(rows), indent=1)
