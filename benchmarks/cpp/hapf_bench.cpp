@@ -19,6 +19,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -315,24 +316,34 @@ void BM_FullEdtAndField(benchmark::State& state) {
   }
 }
 
-// One update and the D* Lite replan after it, from the start.
+// One update and the Replanner's repair after it, from the start: arg 0 the scale, arg 1
+// the search (0 LPA*, 1 D* Lite). Iterations walk the disc across the path and back; the
+// counters give the median and p99 of a step (update plus replan), to read beside
+// BM_HybridEndToEnd, plan_hybrid from scratch in the same run.
 void BM_UpdateAndReplan(benchmark::State& state) {
   const int s = static_cast<int>(state.range(0));
+  const ReplanSearch search = state.range(1) == 0 ? ReplanSearch::LPA_STAR : ReplanSearch::DSTAR_LITE;
   const Problem& p = paper_problem(s);
   const Crossing& x = crossing(s);
   DynamicMap map(p.occupancy, DynamicFields::repulsion_reach(p.table2));
   map.update(x.first, CellList(0, 2));
-  Replanner planner(map, p.goal, p.table2);
+  Replanner planner(map, p.goal, p.table2, {}, HybridPotential::TOTAL, search);
   planner.plan(p.start);  // the fresh search, outside the timing
   size_t k = 0;
   std::int64_t expansions = 0;
+  std::vector<double> ms;
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     map.update(x.taken[k], x.freed[k]);
     const ReplanResult r = planner.plan(p.start);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     expansions += r.expansions.value_or(0);
     k = (k + 1) % x.taken.size();
   }
+  std::sort(ms.begin(), ms.end());
   state.counters["expansions"] = static_cast<double>(expansions) / static_cast<double>(state.iterations());
+  state.counters["median_ms"] = ms[ms.size() / 2];
+  state.counters["p99_ms"] = ms[std::min(ms.size() - 1, ms.size() * 99 / 100)];
 }
 
 void BM_MovingAI(benchmark::State& state, const std::string& name) {
@@ -381,6 +392,9 @@ BENCHMARK(BM_HybridEndToEnd)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kM
 BENCHMARK(BM_RandomMapQueries)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DynamicUpdate)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullEdtAndField)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_UpdateAndReplan)->Arg(1)->Arg(8)->Iterations(20)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UpdateAndReplan)
+    ->ArgsProduct({{1, 8}, {0, 1}})
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

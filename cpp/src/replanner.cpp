@@ -17,31 +17,26 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-bool Replanner::Later::operator()(const Entry& a, const Entry& b) const {
-  // A min-heap on the key, then the cell index, so that the order is deterministic.
-  if (a.key.k1 != b.key.k1) return a.key.k1 > b.key.k1;
-  if (a.key.k2 != b.key.k2) return a.key.k2 > b.key.k2;
-  return a.id > b.id;
-}
-
 Replanner::Replanner(const DynamicMap& map, const Cell& goal, const FieldParams& field_params,
-                     const AStarParams& astar_params, HybridPotential potential)
+                     const AStarParams& astar_params, HybridPotential potential, ReplanSearch search)
     : map_(map),
       goal_(goal),
       params_(astar_params),
       potential_(potential),
       fields_((astar_params.validate(), field_params.validate(),
                require_memory(map.rows(), map.cols(), kBytesPerCell, "Replanner"), map),
-              goal, field_params) {
-  // The attractive bound's constant (heuristics.hpp), for the total field only: it needs
-  // U >= U_att on free cells, which the repulsive field alone does not promise.
-  if (potential == HybridPotential::TOTAL) {
-    cubic_ = params_.potential_weight * field_params.attractive_gain /
-             (params_.cost_model == CostModel::ADDITIVE ? 6.0 * kSqrt2 : 6.0);
-  }
+              goal, field_params),
+      search_(search),
+      // The attractive part needs U >= U_att on free cells: true of the total field only.
+      toward_goal_(potential == HybridPotential::TOTAL ? Heuristic::attractive_bound(field_params.attractive_gain)
+                                                       : Heuristic::grid_distance(),
+                   goal, astar_params.connectivity, astar_params.cost_model, astar_params.potential_weight, 1.0),
+      bound_(potential == HybridPotential::TOTAL ? Heuristic::attractive_bound(field_params.attractive_gain)
+                                                 : Heuristic::grid_distance(),
+             goal, astar_params.connectivity, astar_params.cost_model, astar_params.potential_weight) {
   if (params_.heuristic_weight != 1.0) {
     throw std::invalid_argument(
-        "Replanner: heuristic_weight must be 1 (D* Lite needs a consistent heuristic), got " +
+        "Replanner: heuristic_weight must be 1 (an incremental search needs a consistent heuristic), got " +
         std::to_string(params_.heuristic_weight));
   }
   g_ = FieldArray::Constant(map.rows(), map.cols(), kInf);
@@ -51,47 +46,103 @@ Replanner::Replanner(const DynamicMap& map, const Cell& goal, const FieldParams&
   version_ = map.version();
 }
 
-double Replanner::attraction_term(Index id) const {
-  if (cubic_ == 0.0) return 0.0;
-  const Index cols = map_.cols();
-  const double dr = static_cast<double>(id / cols - goal_.row);
-  const double dc = static_cast<double>(id % cols - goal_.col);
-  const double x = std::max(0.0, std::sqrt(dr * dr + dc * dc) - kSqrt2);
-  return cubic_ * x * x * x;
-}
-
-double Replanner::h(Index a, Index b) const {
-  const Index cols = map_.cols();
-  const double dr = std::fabs(static_cast<double>(a / cols - b / cols));
-  const double dc = std::fabs(static_cast<double>(a % cols - b % cols));
-  double grid = 0.0;
-  if (params_.connectivity == 4) {
-    grid = dr + dc;
-  } else {
-    const double lo = std::min(dr, dc);
-    grid = (std::max(dr, dc) - lo) + kSqrt2 * lo;
+const FieldArray& Replanner::cost_to_goal() const {
+  if (search_ != ReplanSearch::DSTAR_LITE) {
+    throw std::invalid_argument(
+        "Replanner.cost_to_goal: only a 'dstar_lite' search keeps costs to the goal; this one is 'lpa_star'");
   }
-  return grid + std::fabs(attraction_term(a) - attraction_term(b));
+  return g_;
 }
 
+template <bool Forward>
+double Replanner::h(Index id) const {
+  const Index cols = map_.cols();
+  if constexpr (Forward) {
+    return toward_goal_(id / cols, id % cols);  // to the goal, which never moves
+  } else {
+    return bound_(start_point_, bound_.point(id / cols, id % cols));  // to the start
+  }
+}
+
+template <bool Forward>
 Replanner::Key Replanner::calculate_key(Index id) const {
   const double m = std::min(g_.data()[id], rhs_.data()[id]);
-  return {m + h(last_start_, id) + km_, m};
+  return {m + h<Forward>(id) + km_, m};
 }
 
+template <bool Forward>
 void Replanner::update_vertex(Index id) {
   if (g_.data()[id] != rhs_.data()[id]) {
-    // Insert or update: the new entry supersedes any earlier one (lazy deletion).
-    key_[static_cast<size_t>(id)] = calculate_key(id);
-    queued_[static_cast<size_t>(id)] = 1;
-    heap_.push_back({key_[static_cast<size_t>(id)], id});
-    std::push_heap(heap_.begin(), heap_.end(), Later{});
+    // Insert or update: the new entry supersedes any earlier one (lazy deletion). Why the
+    // check: a queued cell whose key did not change already has its entry.
+    const auto i = static_cast<size_t>(id);
+    const Key key = calculate_key<Forward>(id);
+    if (queued_[i] && key.k1 == key_[i].k1 && key.k2 == key_[i].k2) return;
+    key_[i] = key;
+    queued_count_ += !queued_[i];
+    queued_[i] = 1;
+    heap_push({key, id});
   } else {
+    queued_count_ -= queued_[static_cast<size_t>(id)];
     queued_[static_cast<size_t>(id)] = 0;  // remove
   }
 }
 
+// The open list is a 4-ary min-heap under Later. Why not std::push_heap: with entries of
+// 24 bytes and heaps of 10^5 and more, half the depth halves the cache misses of a pop,
+// which was a quarter of a repair's time.
+void Replanner::heap_push(const Entry& entry) {
+  size_t i = heap_.size();
+  heap_.push_back(entry);
+  while (i > 0) {
+    const size_t parent = (i - 1) / 4;
+    if (!Later{}(heap_[parent], entry)) break;
+    heap_[i] = heap_[parent];
+    i = parent;
+  }
+  heap_[i] = entry;
+}
+
+void Replanner::heap_pop() {
+  const Entry last = heap_.back();
+  heap_.pop_back();
+  const size_t n = heap_.size();
+  if (n == 0) return;
+  size_t i = 0;
+  for (;;) {
+    const size_t child = 4 * i + 1;
+    if (child >= n) break;
+    size_t best = child;
+    const size_t end = std::min(child + 4, n);
+    for (size_t c = child + 1; c < end; ++c) {
+      if (Later{}(heap_[best], heap_[c])) best = c;
+    }
+    if (!Later{}(last, heap_[best])) break;
+    heap_[i] = heap_[best];
+    i = best;
+  }
+  heap_[i] = last;
+}
+
+void Replanner::compact_heap() {
+  std::vector<Entry> live;
+  live.reserve(static_cast<size_t>(queued_count_));
+  for (const Entry& e : heap_) {
+    const auto i = static_cast<size_t>(e.id);
+    if (queued_[i] == 1 && e.key.k1 == key_[i].k1 && e.key.k2 == key_[i].k2) {
+      live.push_back(e);
+      queued_[i] = 2;  // taken: a duplicate entry of the same key is dropped
+    }
+  }
+  for (const Entry& e : live) queued_[static_cast<size_t>(e.id)] = 1;
+  heap_.clear();
+  for (const Entry& e : live) heap_push(e);
+}
+
 bool Replanner::top(Entry& entry) {
+  // Why the rebuild: lazy deletion leaves stale entries, and every push and pop pays for
+  // them; a heap mostly stale is rebuilt from its live entries (linear in the heap).
+  if (heap_.size() > 4 * static_cast<size_t>(queued_count_) + 1024) compact_heap();
   while (!heap_.empty()) {
     const Entry& front = heap_.front();
     const auto i = static_cast<size_t>(front.id);
@@ -99,21 +150,24 @@ bool Replanner::top(Entry& entry) {
       entry = front;
       return true;
     }
-    std::pop_heap(heap_.begin(), heap_.end(), Later{});
-    heap_.pop_back();
+    heap_pop();
   }
   return false;
 }
 
-void Replanner::reset() {
+template <bool Forward>
+void Replanner::reset(Index start) {
   g_.setConstant(kInf);
   rhs_.setConstant(kInf);
   std::fill(queued_.begin(), queued_.end(), 0);
+  queued_count_ = 0;
   heap_.clear();
   km_ = 0.0;
-  const Index goal = goal_.row * map_.cols() + goal_.col;
-  rhs_.data()[goal] = 0.0;
-  update_vertex(goal);
+  last_start_ = start;
+  start_point_ = bound_.point(start / map_.cols(), start % map_.cols());
+  const Index source = Forward ? start : goal_.row * map_.cols() + goal_.col;
+  rhs_.data()[source] = 0.0;
+  update_vertex<Forward>(source);
 }
 
 template <CostModel Model>
@@ -127,83 +181,96 @@ GridGraph Replanner::grid_graph() const {
                    params_.connectivity, params_.corner_cutting);
 }
 
-template <CostModel Model>
-double Replanner::best_successor(const GridGraph& graph, Index id, Index* next) const {
+template <bool Forward, CostModel Model>
+double Replanner::best_parent(const GridGraph& graph, Index id, Index* parent) const {
+  // rhs: D* Lite, min over successors s of c(id, s) + g(s); LPA*, min over predecessors p
+  // of g(p) + c(p, id). Both enumerate the neighbours the moves reach (grid_graph.hpp:
+  // u -> v is allowed exactly when v -> u is).
   double best = kInf;
   Index arg = -1;
   if (!graph.is_free(id)) return best;
   const Index cols = map_.cols();
+  const double* g = g_.data();
   graph.for_each_successor(id, id / cols, id % cols, [&](int k, Index s, Index, Index) {
-    const double value = cost<Model>(id, s, kMoves[k].length) + g_.data()[s];
+    if (!(g[s] < kInf)) return;  // no way through s (and no cost to compute)
+    const double value = Forward ? g[s] + cost<Model>(s, id, kMoves[k].length)
+                                 : cost<Model>(id, s, kMoves[k].length) + g[s];
     if (value < best) {
       best = value;
       arg = s;
     }
   });
-  if (next) *next = arg;
+  if (parent) *parent = arg;
   return best;
 }
 
-template <CostModel Model>
-Replanner::SearchEnd Replanner::compute_shortest_path(Index start, std::int64_t& expansions,
-                                                      std::int64_t cap) {
+template <bool Forward, CostModel Model>
+Replanner::SearchEnd Replanner::compute_shortest_path(std::int64_t& expansions, std::int64_t cap) {
   const GridGraph graph = grid_graph();
   const Budget budget = Budget::expansions(params_.max_expansions, params_.time_limit);
-  const Index goal = goal_.row * map_.cols() + goal_.col;
   const Index cols = map_.cols();
+  const Index goal = goal_.row * cols + goal_.col;
+  // The search runs from its source (the vertex with the pinned rhs) to its target.
+  const Index source = Forward ? last_start_ : goal;
+  const Index target = Forward ? goal : last_start_;
   double* g = g_.data();
   double* rhs = rhs_.data();
   const auto less = [](const Key& a, const Key& b) {
     return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2);
   };
   Entry entry{};
-  // ComputeShortestPath: while the queue's top is below the start's key or the start is
-  // inconsistent. Why != and not Figure 4's >: an overconsistent start left in the queue
-  // would have a g that step 5's trace cannot rely on (the basic version's condition,
-  // Figure 3, under which the trace is optimal).
-  // Why a tolerance on the start's key: keys are sums of rounded costs, and a vertex
-  // whose exact k1 ties the start's (on the start's own optimal path, with k2 below it)
-  // can come out an ulp above it; stopping there would leave its stale g under the start
+  // ComputeShortestPath: while the queue's top is below the target's key or the target is
+  // inconsistent. Why != and not D* Lite's Figure 4 >: an overconsistent target left in the
+  // queue would have a g that the path trace cannot rely on (the basic version's
+  // condition, Figure 3, under which the trace is optimal).
+  // Why a tolerance on the target's key: keys are sums of rounded costs, and a vertex
+  // whose exact k1 ties the target's (on the target's own optimal path, with k2 below it)
+  // can come out an ulp above it; stopping there would leave its stale g on the path
   // (found by the fuzzer). Going on through such near-ties only does more of the work
   // the exact search would do.
-  const auto before_start = [&](const Key& k) {
-    const Key ks = calculate_key(start);
-    return k.k1 <= ks.k1 + 1e-9 * std::max(1.0, std::fabs(ks.k1)) || less(k, ks);
+  const auto before_target = [&](const Key& k) {
+    const Key kt = calculate_key<Forward>(target);
+    return k.k1 <= kt.k1 + 1e-9 * std::max(1.0, std::fabs(kt.k1)) || less(k, kt);
   };
-  while (top(entry) && (before_start(entry.key) || rhs[start] != g[start])) {
+  // The edge between u and its neighbour s, in the direction the search's costs run.
+  const auto edge = [&](Index u, Index s, int k) {
+    return Forward ? cost<Model>(u, s, kMoves[k].length) : cost<Model>(s, u, kMoves[k].length);
+  };
+  while (top(entry) && (before_target(entry.key) || rhs[target] != g[target])) {
     if (cap > 0 && expansions >= cap) return {std::nullopt, true};
     if (const auto spent = budget.exhausted(expansions)) return {spent, false};
     ++expansions;
     const Index u = entry.id;
-    const Key k_new = calculate_key(u);
+    const Key k_new = calculate_key<Forward>(u);
     if (less(entry.key, k_new)) {  // the key was stale (k_m grew): requeue
-      update_vertex(u);
+      update_vertex<Forward>(u);
       continue;
     }
+    queued_count_ -= queued_[static_cast<size_t>(u)];
     queued_[static_cast<size_t>(u)] = 0;
     if (g[u] > rhs[u]) {
-      // Overconsistent: settle g, and offer it to every predecessor.
+      // Overconsistent: settle g, and offer it to every neighbour it can lead to.
       g[u] = rhs[u];
-      graph.for_each_predecessor(u, u / cols, u % cols, [&](int k, Index s, Index, Index) {
-        if (s == goal) return;
-        const double via = cost<Model>(s, u, kMoves[k].length) + g[u];
+      graph.for_each_successor(u, u / cols, u % cols, [&](int k, Index s, Index, Index) {
+        if (s == source) return;
+        const double via = g[u] + edge(u, s, k);
         if (via < rhs[s]) {
           rhs[s] = via;
-          update_vertex(s);
+          update_vertex<Forward>(s);
         }
       });
     } else {
       // Underconsistent: raise g, and recompute every vertex whose rhs came through it.
       const double g_old = g[u];
       g[u] = kInf;
-      graph.for_each_predecessor(u, u / cols, u % cols, [&](int k, Index s, Index, Index) {
-        if (s != goal && rhs[s] == cost<Model>(s, u, kMoves[k].length) + g_old) {
-          rhs[s] = best_successor<Model>(graph, s, nullptr);
+      graph.for_each_successor(u, u / cols, u % cols, [&](int k, Index s, Index, Index) {
+        if (s != source && rhs[s] == g_old + edge(u, s, k)) {
+          rhs[s] = best_parent<Forward, Model>(graph, s, nullptr);
         }
-        update_vertex(s);
+        update_vertex<Forward>(s);
       });
-      if (u != goal) rhs[u] = best_successor<Model>(graph, u, nullptr);
-      update_vertex(u);
+      if (u != source) rhs[u] = best_parent<Forward, Model>(graph, u, nullptr);
+      update_vertex<Forward>(u);
     }
   }
   return {std::nullopt, false};
@@ -212,77 +279,122 @@ Replanner::SearchEnd Replanner::compute_shortest_path(Index start, std::int64_t&
 ReplanResult Replanner::plan(const Cell& start) {
   require_in_bounds(map_.rows(), map_.cols(), start, "start");
   return with_cost_model(params_.cost_model, [&](auto model) {
-    return plan_with<decltype(model)::value>(start);
+    return search_ == ReplanSearch::LPA_STAR ? plan_with<true, decltype(model)::value>(start)
+                                             : plan_with<false, decltype(model)::value>(start);
   });
 }
 
-template <CostModel Model>
+template <bool Forward, CostModel Model>
 ReplanResult Replanner::plan_with(const Cell& start_cell) {
   const Index cols = map_.cols();
   const Index start = start_cell.row * cols + start_cell.col;
   const Index goal = goal_.row * cols + goal_.col;
   const OccupancyArray& occ = map_.occupancy();
   const GridGraph graph = grid_graph();
+  double* g = g_.data();
+  double* rhs = rhs_.data();
   ReplanResult result;
   result.cost = kInf;
   result.length = kInf;
-  // Step 1: the fields, and the cells whose outgoing edges may have changed.
+  // Step 1: the fields, and the cells whose edges may have changed.
   const CellBox affected = map_.changed_since(version_).grown(1, map_.rows(), map_.cols());
   fields_.update();
   version_ = map_.version();
-  // Step 2: repair, unless that would touch more cells than a fresh search expanded.
-  const bool restart = fresh_ || affected.size() > std::max<std::int64_t>(fresh_expansions_, 1);
+  if (occ.data()[start] || occ.data()[goal]) {
+    // Why afresh next time: the changes above were not applied to the search.
+    fresh_ = true;
+    result.status = occ.data()[start] ? PlanStatus::START_BLOCKED : PlanStatus::GOAL_BLOCKED;
+    return result;
+  }
+  // Step 2: repair, unless that would touch more cells than a fresh search expanded, or
+  // (LPA*) the new start has no settled cost from the old one to re-root the search at.
+  // Why count only the cells the search has reached: the box of a change is large (the
+  // repulsion's reach around it), but a cell with g = rhs = inf keeps rhs = inf unless it
+  // was freed, and then it is cheap to look at.
+  // The scan also keeps, per row, the columns of the reached cells, over the box grown by
+  // one (a freed cell on its edge may have a reached neighbour outside it): only they and
+  // their neighbours can have an rhs to recompute in step 3.
+  std::int64_t touched = 0;
+  const CellBox scan = affected.grown(1, map_.rows(), map_.cols());
+  const auto scan_rows = static_cast<size_t>(std::max<Index>(0, scan.row1 - scan.row0));
+  std::vector<Index> first(scan_rows, scan.col1);
+  std::vector<Index> last(scan_rows, scan.col0 - 1);
+  if (!fresh_) {
+    for (Index r = scan.row0; r < scan.row1; ++r) {
+      const double* gr = g + r * cols;
+      const double* rr = rhs + r * cols;
+      const auto i = static_cast<size_t>(r - scan.row0);
+      for (Index c = scan.col0; c < scan.col1; ++c) {
+        if ((gr[c] < kInf) | (rr[c] < kInf)) {
+          ++touched;
+          first[i] = std::min(first[i], c);
+          last[i] = c;
+        }
+      }
+    }
+  }
+  bool restart = fresh_ || touched > std::max<std::int64_t>(fresh_expansions_, 1);
+  if (Forward && !restart && start != last_start_ && !(std::min(g[start], rhs[start]) < kInf)) {
+    restart = true;
+  }
   if (restart) {
-    last_start_ = start;
-    reset();
+    reset<Forward>(start);
   } else {
     if (start != last_start_) {
-      km_ += h(last_start_, start);
-      last_start_ = start;
+      const Index old = last_start_;
+      if constexpr (Forward) {
+        // Re-root: pin the new start's rhs at its cost from the old root. Costs from the
+        // old root through the new start are then still right (a suffix of an optimal path
+        // is optimal), and the rest is raised or lowered by the search itself. Why no shift
+        // of every g: the costs stay offset by the same constant, and so keep their order.
+        last_start_ = start;
+        rhs[start] = std::min(g[start], rhs[start]);
+        update_vertex<Forward>(start);
+        rhs[old] = best_parent<Forward, Model>(graph, old, nullptr);
+        update_vertex<Forward>(old);
+      } else {
+        last_start_ = start;
+        start_point_ = bound_.point(start / cols, start % cols);
+        km_ += h<Forward>(old);  // h is symmetric: h(s_last, s_start)
+      }
     }
-    // Step 3: every changed cell's rhs from its successors, then UpdateVertex.
+    // Step 3: every changed cell's rhs from its neighbours, then UpdateVertex. Why only
+    // cells within a step of a reached one: any other has g = rhs = inf and no neighbour
+    // with a finite g, so its rhs stays inf whatever its edges now cost.
+    const Index source = Forward ? last_start_ : goal;
     for (Index r = affected.row0; r < affected.row1; ++r) {
-      for (Index c = affected.col0; c < affected.col1; ++c) {
+      const auto i = static_cast<size_t>(r - scan.row0);
+      Index lo = scan.col1;
+      Index hi = scan.col0 - 1;
+      for (size_t j = (i > 0 ? i - 1 : i); j <= std::min(i + 1, scan_rows - 1); ++j) {
+        lo = std::min(lo, first[j] - 1);
+        hi = std::max(hi, last[j] + 1);
+      }
+      lo = std::max(lo, affected.col0);
+      hi = std::min(hi, affected.col1 - 1);
+      for (Index c = lo; c <= hi; ++c) {
         const Index u = r * cols + c;
-        if (u == goal) continue;
-        rhs_.data()[u] = best_successor<Model>(graph, u, nullptr);
-        update_vertex(u);
+        if (u == source) continue;
+        rhs[u] = best_parent<Forward, Model>(graph, u, nullptr);
+        update_vertex<Forward>(u);
       }
     }
     result.updated_cells = affected.size();
     result.repaired = true;
   }
-  // Why the rebuild: lazy deletion leaves stale entries; a heap far larger than the map
-  // is mostly stale, and rebuilding it from the queued cells is linear.
-  if (heap_.size() > 4 * queued_.size() + 1024) {
-    heap_.clear();
-    for (size_t i = 0; i < queued_.size(); ++i) {
-      if (queued_[i]) heap_.push_back({key_[i], static_cast<Index>(i)});
-    }
-    std::make_heap(heap_.begin(), heap_.end(), Later{});
-  }
-  if (occ.data()[start]) {
-    result.status = PlanStatus::START_BLOCKED;
-    return result;
-  }
-  if (occ.data()[goal]) {
-    result.status = PlanStatus::GOAL_BLOCKED;
-    return result;
-  }
   // Step 4: the search. A repair may expand at most what the last fresh search did.
   std::int64_t expansions = 0;
-  SearchEnd end = compute_shortest_path<Model>(
-      start, expansions, restart ? 0 : std::max<std::int64_t>(fresh_expansions_, 64));
+  SearchEnd end = compute_shortest_path<Forward, Model>(
+      expansions, restart ? 0 : std::max<std::int64_t>(fresh_expansions_, 64));
   bool fresh = restart;
   if (end.capped) {
     // Why: a change can raise the costs of a large region behind it, and the repair then
     // re-expands it cell by cell, more than once; past the cost of a fresh search, one
     // is cheaper.
-    last_start_ = start;
-    reset();
+    reset<Forward>(start);
     result.repaired = false;
     std::int64_t more = 0;
-    end = compute_shortest_path<Model>(start, more, 0);
+    end = compute_shortest_path<Forward, Model>(more, 0);
     expansions += more;
     fresh = true;
     fresh_expansions_ = more;
@@ -296,26 +408,32 @@ ReplanResult Replanner::plan_with(const Cell& start_cell) {
     result.status = *spent;
     return result;
   }
-  if (start != goal && !(rhs_.data()[start] < kInf)) {
+  const Index target = Forward ? goal : start;
+  if (start != goal && !(rhs[target] < kInf)) {
     result.status = PlanStatus::NO_PATH;
     return result;
   }
-  // Step 5: the path, always to the successor minimising c(s, s') + g(s').
-  std::vector<Index> path{start};
-  double total = 0.0;
-  double length = 0.0;
-  for (Index s = start; s != goal;) {
+  // Step 5: the path. D* Lite: from the start, always to the successor minimising
+  // c(s, s') + g(s'). LPA*: from the goal back, always to the predecessor minimising
+  // g(p) + c(p, s), then reversed.
+  std::vector<Index> path{Forward ? goal : start};
+  for (Index s = path.back(); s != (Forward ? start : goal);) {
     Index next = -1;
-    best_successor<Model>(graph, s, &next);
+    best_parent<Forward, Model>(graph, s, &next);
     if (next < 0 || static_cast<Index>(path.size()) > occ.size()) {
-      throw std::logic_error("Replanner: the path trace did not reach the goal");
+      throw std::logic_error("Replanner: the path trace did not reach its end");
     }
-    const bool diagonal = (next / cols != s / cols) && (next % cols != s % cols);
-    const double step = diagonal ? kSqrt2 : 1.0;
-    total += cost<Model>(s, next, step);
-    length += step;
     path.push_back(next);
     s = next;
+  }
+  if (Forward) std::reverse(path.begin(), path.end());
+  double total = 0.0;
+  double length = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Index a = path[i - 1], b = path[i];
+    const double step = (a / cols != b / cols) && (a % cols != b % cols) ? kSqrt2 : 1.0;
+    total += cost<Model>(a, b, step);
+    length += step;
   }
   result.status = PlanStatus::REACHED;
   result.cost = total;

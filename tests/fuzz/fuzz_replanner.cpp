@@ -1,7 +1,8 @@
-// libFuzzer target: D* Lite after arbitrary edit sequences against A* from scratch.
-// Bytes: rows, cols (2-24 each), a flags byte (cost model, connectivity, potential,
-// corner cutting), the goal and the start (two bytes each), then edits of three bytes:
-// row, col, and a flag whose low bit says occupied and whose bit 1 moves the start a row.
+// libFuzzer target: the Replanner (LPA* and D* Lite) after arbitrary edit sequences
+// against A* from scratch. Bytes: rows, cols (2-24 each), a flags byte (cost model,
+// connectivity, potential, corner cutting, search), the goal and the start (two bytes
+// each), then edits of three bytes: row, col, and a flag whose low bit says occupied,
+// whose bit 1 moves the start a row and whose bit 2 moves it one step along its last path.
 #include "hapf/astar.hpp"
 #include "hapf/distance_transform.hpp"
 #include "hapf/replanner.hpp"
@@ -29,7 +30,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const Cell goal{data[3] % rows, data[4] % cols};
   Cell start{data[5] % rows, data[6] % cols};
   DynamicMap map(OccupancyArray::Zero(rows, cols), 4.0);
-  Replanner planner(map, goal, fp, ap, total ? HybridPotential::TOTAL : HybridPotential::REPULSIVE);
+  const ReplanSearch search = (flags & 64) ? ReplanSearch::DSTAR_LITE : ReplanSearch::LPA_STAR;
+  Replanner planner(map, goal, fp, ap, total ? HybridPotential::TOTAL : HybridPotential::REPULSIVE,
+                    search);
+  CellList last_path(0, 2);
   AStarParams scratch = ap;
   scratch.compute_metrics = false;
   for (std::size_t at = 7; at + 3 <= size; at += 3) {
@@ -37,7 +41,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     cell << data[at] % rows, data[at + 1] % cols;
     map.set_cells(cell, data[at + 2] & 1);
     if (data[at + 2] & 2) start.row = (start.row + 1) % rows;
+    if ((data[at + 2] & 4) && last_path.rows() > 1) start = {last_path(1, 0), last_path(1, 1)};
     const ReplanResult got = planner.plan(start);
+    last_path = got.path;
     if (map.occupancy()(start.row, start.col) || map.occupancy()(goal.row, goal.col)) continue;
     const FieldArray u = potential_field(distance_transform(map.occupancy()), goal, fp, total);
     const AStarResult want = plan_astar(map.occupancy(), u, start, goal, scratch);

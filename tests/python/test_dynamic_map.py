@@ -65,9 +65,10 @@ def test_fields_follow_the_map():
         hapf.DynamicFields(m, (0, 0), fp, nav2={"radius": 1.0})
 
 
+@pytest.mark.parametrize("search", ["lpa_star", "dstar_lite"])
 @pytest.mark.parametrize("cost_model", ["additive", "length_weighted", "trapezoid"])
 @pytest.mark.parametrize("connectivity", [4, 8])
-def test_replanning_costs_equal_astar_from_scratch(cost_model, connectivity):
+def test_replanning_costs_equal_astar_from_scratch(cost_model, connectivity, search):
     rng = np.random.default_rng(connectivity)
     occ = rng.random((30, 45)) < 0.1
     goal, start = (25, 40), (2, 2)
@@ -75,15 +76,20 @@ def test_replanning_costs_equal_astar_from_scratch(cost_model, connectivity):
     fp = hapf.FieldParams(influence_distance=5.0)
     ap = hapf.AStarParams(cost_model=cost_model, connectivity=connectivity)
     m = hapf.DynamicMap(occ, distance_cap=5.0)
-    planner = hapf.Replanner(m, goal, field_params=fp, astar_params=ap)
+    planner = hapf.Replanner(m, goal, field_params=fp, astar_params=ap, search=search)
+    assert planner.search == search
     repaired = 0
+    last = None
     for step in range(20):
         cells = rng.integers(0, [30, 45], size=(4, 2))
         cells = cells[(cells != goal).any(axis=1)]
         m.set_occupied(cells) if step % 2 else m.set_free(cells)
         if step % 4 == 0:
             start = (min(29, start[0] + 1), start[1])
+        elif step % 4 == 2 and last is not None and len(last) > 2:
+            start = tuple(int(v) for v in last[2])  # two steps along the last path
         got = planner.plan(start)
+        last = got.path if got.status == hapf.PlanStatus.REACHED else None
         repaired += got.repaired
         if m.occupancy[start]:
             assert got.status == hapf.PlanStatus.START_BLOCKED
@@ -102,6 +108,13 @@ def test_replanning_costs_equal_astar_from_scratch(cost_model, connectivity):
         hapf.Replanner(m, goal, field_params=fp, potential="nav3")
     with pytest.raises(IndexError):
         planner.plan((30, 0))
+    with pytest.raises(ValueError, match="search"):
+        hapf.Replanner(m, goal, field_params=fp, search="dstar")
+    if search == "lpa_star":
+        with pytest.raises(ValueError, match="only a 'dstar_lite' search"):
+            _ = planner.cost_to_goal
+    else:
+        assert planner.cost_to_goal[goal] == 0.0
 
 
 def test_moving_obstacles_as_cell_changes():

@@ -23,23 +23,22 @@
 // 5. The path: from the start, always to the successor minimising c(s, s') + g(s').
 //
 // Edges and costs are the grid graph's (grid_graph.hpp) for every cost model and both
-// connectivities. h(a, b) is the grid distance (octile, or Manhattan when 4-connected)
-// plus, on the total field, |G(a) - G(b)| with G the attractive bound of heuristics.hpp,
-// G(s) = c max(D_s - sqrt 2, 0)^3 (D_s the distance to the goal). Why it is a lower bound
-// on the cost from a to b in either direction: heuristics.hpp shows G(a) - G(b) <= the
-// potential part of a step a -> b toward the goal; for a step away from it, with y =
-// max(D_b - sqrt 2, 0) and x = max(D_a - sqrt 2, 0) >= y - L, G(b) - G(a) <= 3 c L y^2,
-// and the step's potential part is at least lambda xi L D_b^2 / 2 >= 3 c L y^2
-// (length_weighted; trapezoid likewise, as D_a >= y too; additive, lambda xi D_b^2 / 2
-// with c over sqrt 2). Summed along a path, |G(a) - G(b)| is then bounded by the path's
-// potential part, and the grid distance by its length. Both terms obey the triangle
-// inequality, which D* Lite's k_m needs. The cost of the returned path equals
+// connectivities. h(a, b) is the pairwise bound of heuristics.hpp: the grid distance
+// (octile, or Manhattan when 4-connected) plus, on the total field, c times the length of
+// the shortest way between a and b on the cone that the attractive potential makes of the
+// plane. It is a lower bound on the cost of any path between the two cells, either way,
+// and a metric, so it obeys the triangle inequality that D* Lite's k_m needs. Why not
+// |G(a) - G(b)| (G the forward search's attractive bound): it sees only the distance to
+// the goal, so a search from the goal flooded the whole disc around it (6.3 million
+// expansions on map 1 at x8); the cone bound also charges for the angle between the
+// cells, at the true rate. The cost of the returned path equals
 // plan_astar's from scratch on the current map and potential.
 #pragma once
 
 #include "hapf/astar.hpp"
 #include "hapf/dynamic_fields.hpp"
 #include "hapf/dynamic_map.hpp"
+#include "hapf/heuristics.hpp"
 #include "hapf/hybrid.hpp"
 
 #include <cstdint>
@@ -54,7 +53,23 @@ struct ReplanResult : AStarResult {
   std::int64_t updated_cells = 0;    ///< Cells whose edges changed since the last query (0 on a fresh search).
 };
 
-/// D* Lite on a DynamicMap's potential for one goal; the map must outlive it. Not thread-safe.
+/// Which incremental search a Replanner runs.
+enum class ReplanSearch {
+  LPA_STAR,    ///< Lifelong Planning A* forward from the start, re-rooted when the start moves along its tree.
+  DSTAR_LITE,  ///< D* Lite backward from the goal (Koenig & Likhachev 2002, optimised version).
+};
+
+/// ReplanSearch names, lower case as Python takes them.
+template <>
+struct EnumNames<ReplanSearch> {
+  static constexpr const char* what = "search";  ///< The parameter name in messages.
+  static constexpr std::array<std::pair<ReplanSearch, const char*>, 2> names{{
+      {ReplanSearch::LPA_STAR, "lpa_star"},
+      {ReplanSearch::DSTAR_LITE, "dstar_lite"},
+  }};  ///< Every search with its name.
+};
+
+/// An incremental search on a DynamicMap's potential for one goal; the map must outlive it. Not thread-safe.
 class Replanner {
  public:
   /// Bytes per cell it keeps: g, rhs, the queued key (8 each x 4), a flag, and the fields (16).
@@ -64,7 +79,8 @@ class Replanner {
   Replanner(const DynamicMap& map, const Cell& goal,
             const FieldParams& field_params = FieldParams::paper_table2(),
             const AStarParams& astar_params = {},
-            HybridPotential potential = HybridPotential::TOTAL);
+            HybridPotential potential = HybridPotential::TOTAL,
+            ReplanSearch search = ReplanSearch::LPA_STAR);
 
   /// The cheapest path from `start` to the goal on the current map, repairing the previous search.
   ReplanResult plan(const Cell& start);
@@ -75,8 +91,10 @@ class Replanner {
   const Cell& goal() const { return goal_; }
   /// The search parameters.
   const AStarParams& params() const { return params_; }
-  /// The cost-to-goal g of every cell (+inf where not known).
-  const FieldArray& cost_to_goal() const { return g_; }
+  /// The search it runs.
+  ReplanSearch search() const { return search_; }
+  /// D* Lite's cost-to-goal g of every cell (+inf where not known); throws std::invalid_argument for lpa_star, whose g counts from its first start.
+  const FieldArray& cost_to_goal() const;
 
  private:
   struct Key {
@@ -88,28 +106,40 @@ class Replanner {
     Index id;
   };
   struct Later {
-    bool operator()(const Entry& a, const Entry& b) const;
+    // A min-heap on the key, then the cell index, so that the order is deterministic.
+    // Inline: the heap calls it at every level of every push and pop.
+    bool operator()(const Entry& a, const Entry& b) const {
+      if (a.key.k1 != b.key.k1) return a.key.k1 > b.key.k1;
+      if (a.key.k2 != b.key.k2) return a.key.k2 > b.key.k2;
+      return a.id > b.id;
+    }
   };
 
-  template <CostModel Model>
+  template <bool Forward, CostModel Model>
   ReplanResult plan_with(const Cell& start);
   template <CostModel Model>
   double cost(Index from, Index to, double length) const;
-  template <CostModel Model>
-  double best_successor(const GridGraph& graph, Index id, Index* next) const;
+  template <bool Forward, CostModel Model>
+  double best_parent(const GridGraph& graph, Index id, Index* parent) const;
   GridGraph grid_graph() const;
   struct SearchEnd {
     std::optional<PlanStatus> spent;  // a budget's status, when one ended the search
     bool capped = false;              // stopped at `cap` expansions
   };
-  template <CostModel Model>
-  SearchEnd compute_shortest_path(Index start, std::int64_t& expansions, std::int64_t cap);
+  template <bool Forward, CostModel Model>
+  SearchEnd compute_shortest_path(std::int64_t& expansions, std::int64_t cap);
+  template <bool Forward>
   void update_vertex(Index id);
+  template <bool Forward>
   Key calculate_key(Index id) const;
-  double h(Index a, Index b) const;
-  double attraction_term(Index id) const;
-  void reset();
+  template <bool Forward>
+  double h(Index id) const;
+  template <bool Forward>
+  void reset(Index start);
   bool top(Entry& entry);
+  void compact_heap();
+  void heap_push(const Entry& entry);
+  void heap_pop();
 
   const DynamicMap& map_;
   Cell goal_;
@@ -121,9 +151,13 @@ class Replanner {
   std::vector<Key> key_;
   std::vector<std::uint8_t> queued_;
   std::vector<Entry> heap_;
+  std::int64_t queued_count_ = 0;  // cells with queued_ set: the heap's live entries
   double km_ = 0.0;
-  double cubic_ = 0.0;  // c of the attractive bound; 0 on the repulsive field
-  Index last_start_ = -1;
+  ReplanSearch search_;
+  BoundHeuristic toward_goal_;  // LPA*'s h: plan_astar's, to the goal
+  PairwiseBound bound_;         // D* Lite's h(s_start, s)
+  PairwiseBound::Point start_point_;
+  Index last_start_ = -1;  // the start of the last query: D* Lite's s_last, LPA*'s root
   bool fresh_ = true;
   std::int64_t fresh_expansions_ = 0;
   std::uint64_t version_ = 0;

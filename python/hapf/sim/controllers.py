@@ -216,7 +216,10 @@ class HybridDstar(PathFollower):
 
     def reset(self, world: World, robot: np.ndarray) -> None:
         self.goal = goal_cell(world)
-        self.replanner = hapf_cpp.Replanner(world.cspace_map, self.goal, field_params=FIELD_PARAMS)
+        # D* Lite, as the method's name says: its repairs survive any move of the start,
+        # where LPA* (the Replanner's default) starts afresh off its search tree.
+        self.replanner = hapf_cpp.Replanner(world.cspace_map, self.goal, field_params=FIELD_PARAMS,
+                                            search="dstar_lite")
         super().reset(world, robot)
 
     def _plan(self, world: World, start: tuple[int, int]) -> object:
