@@ -432,17 +432,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_study)
 
     from hapf.sim import METHODS
+    from hapf.sim.controllers import summary
 
     p = sub.add_parser("simulate", help="run a method on a scenario of moving and hidden "
                        "obstacles", epilog=EXAMPLES["simulate"], formatter_class=fmt,
                        description="Simulate a robot on a scenario file (the format is in the "
                                    "README) and write summary.json, steps.csv, obstacles.csv "
-                                   "and animation.gif. Exit status 0 when it reached the goal.")
+                                   "and animation.gif (and animation.mp4 where ffmpeg is "
+                                   "installed). Exit status 0 when it reached the goal.")
     p.add_argument("scenario", help="a scenario YAML file (maps/scenarios/ has five)")
-    p.add_argument("--method", choices=tuple(METHODS), default="hybrid+apf")
+    p.add_argument("--method", choices=tuple(METHODS), default="hybrid+apf",
+                   help="; ".join(f"{m}: {summary(m)}" for m in METHODS))
     p.add_argument("--seed", type=int, help="overrides the scenario's seed")
     p.add_argument("--out", type=Path, default=Path("sim"), help="output folder")
-    p.add_argument("--no-animation", action="store_true", help="skip animation.gif")
+    p.add_argument("--no-animation", action="store_true", help="skip the animations")
     p.set_defaults(run=_simulate)
     return parser
 

@@ -175,6 +175,44 @@ def test_the_command_line(tmp_path):
     assert exit_.value.code == 2
 
 
+def test_methods_are_one_registry_entry_each():
+    from hapf.sim import controllers
+
+    assert tuple(controllers.METHODS) == ("apf", "apf+random_walk", "apf+virtual_obstacle",
+                                          "apf+wall_following", "apf+subgoals", "hybrid-replan",
+                                          "hybrid-dstar", "hybrid+apf")
+    assert controllers.summary("hybrid-dstar").startswith("The Replanner (D* Lite)")
+    with pytest.raises(ValueError, match="new name"):
+        controllers.register(controllers.HybridApf)
+    with pytest.raises(ValueError, match="method must be one of apf, "):
+        sim.make_controller("teleport")
+
+
+def test_animations_gif_always_and_mp4_where_ffmpeg_is(tmp_path, monkeypatch):
+    from hapf.sim import animation
+
+    path = next(p for p in SCENARIOS if p.name == "corridor_oncoming.yaml")
+    scenario = sim.load_scenario(path)
+    episode = sim.run_episode(scenario, "hybrid-replan")
+    made: list[str] = []
+    monkeypatch.setattr(animation, "animate", lambda e, s, p, **k: made.append(p.name) or p)
+    monkeypatch.setattr(animation, "ffmpeg_available", lambda: False)
+    sim.write_episode(episode, scenario, tmp_path / "a")
+    assert made == ["animation.gif"]
+    monkeypatch.setattr(animation, "ffmpeg_available", lambda: True)
+    sim.write_episode(episode, scenario, tmp_path / "b")
+    assert made == ["animation.gif", "animation.gif", "animation.mp4"]
+    monkeypatch.undo()
+    with pytest.raises(ValueError, match=r"\.gif or \.mp4"):
+        animation.animate(episode, scenario, tmp_path / "x.avi")
+    if animation.ffmpeg_available():
+        out = animation.animate(episode, scenario, tmp_path / "x.mp4")
+        assert out.stat().st_size > 1000
+    else:
+        with pytest.raises(RuntimeError, match="needs ffmpeg"):
+            animation.animate(episode, scenario, tmp_path / "x.mp4")
+
+
 def test_the_dynamic_study(tmp_path):
     path = next(p for p in SCENARIOS if p.name == "corridor_oncoming.yaml")
     assert main(["study", "--dynamic", "--out", str(tmp_path), "--seeds", "2", "--scenarios",

@@ -1,8 +1,10 @@
-"""An episode as an animated GIF: the map, the obstacles (solid once in the robot's map,
-outlined while unseen), the robot's disc and track, and its current plan."""
+"""An episode as an animation (GIF, or MP4 where ffmpeg is installed): the map, the
+obstacles (solid once in the robot's map, outlined while unseen), the robot's disc and
+track, and its current plan."""
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -14,13 +16,25 @@ from hapf.sim.scenario import Scenario
 MAX_FRAMES = 80
 
 
+def ffmpeg_available() -> bool:
+    """True when an ``ffmpeg`` executable is on the PATH (what an MP4 needs)."""
+    return shutil.which("ffmpeg") is not None
+
+
 def animate(episode: Episode, scenario: Scenario, path: Path, *, fps: int = 10) -> Path:
-    """Write the GIF (matplotlib's Pillow writer) and return its path."""
+    """Write the animation and return its path: a GIF (matplotlib's Pillow writer) for a
+    ``.gif`` path, an MP4 (its ffmpeg writer) for ``.mp4``; ValueError for another suffix,
+    RuntimeError for an MP4 without ffmpeg."""
+    path = Path(path)
+    if path.suffix not in (".gif", ".mp4"):
+        raise ValueError(f"animate: the path must end in .gif or .mp4, got {path.name!r}")
+    if path.suffix == ".mp4" and not ffmpeg_available():
+        raise RuntimeError("animate: an MP4 needs ffmpeg on the PATH (apt install ffmpeg)")
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter
     from matplotlib.patches import Circle, Rectangle
 
     grid = scenario.grid
@@ -75,6 +89,7 @@ def animate(episode: Episode, scenario: Scenario, path: Path, *, fps: int = 10) 
         return [robot, track, plan, title, *patches]
 
     anim = FuncAnimation(fig, draw, frames=frames, blit=False)
-    anim.save(path, writer=PillowWriter(fps=fps), dpi=70)
+    writer = PillowWriter(fps=fps) if path.suffix == ".gif" else FFMpegWriter(fps=fps)
+    anim.save(path, writer=writer, dpi=70)
     plt.close(fig)
     return path

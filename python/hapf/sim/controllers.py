@@ -304,13 +304,33 @@ class _Plan:
 
 
 def _escape_controller(escape: str) -> type[Controller]:
-    return type(f"Apf_{escape}", (ApfEscape,), {"name": f"apf+{escape}", "escape": escape})
+    doc = f"APF with the {escape} escape, run ahead on the current field and followed."
+    return type(f"Apf_{escape}", (ApfEscape,), {"name": f"apf+{escape}", "escape": escape,
+                                                "__doc__": doc})
 
 
-METHODS: dict[str, type[Controller]] = {c.name: c for c in (
-    Apf, *(_escape_controller(e) for e in ("random_walk", "virtual_obstacle",
-                                           "wall_following", "subgoals")),
-    HybridReplan, HybridDstar, HybridApf)}
+#: The simulator's registry: every method by name, in registration order.
+METHODS: dict[str, type[Controller]] = {}
+
+
+def register(controller: type[Controller]) -> type[Controller]:
+    """Add a controller class under its ``name`` (once): a new method is one call of this."""
+    if not controller.name or controller.name in METHODS:
+        raise ValueError(f"a method needs a new name, got {controller.name!r}")
+    METHODS[controller.name] = controller
+    return controller
+
+
+def summary(method: str) -> str:
+    """The first line of the method's docstring: what ``hapf simulate --help`` lists."""
+    doc = METHODS[method].__doc__ or ""
+    return " ".join(doc.split("\n\n")[0].split()).rstrip(".")
+
+
+for _c in (Apf, *(_escape_controller(e) for e in ("random_walk", "virtual_obstacle",
+                                                  "wall_following", "subgoals")),
+           HybridReplan, HybridDstar, HybridApf):
+    register(_c)
 
 
 def make_controller(method: str) -> Controller:

@@ -167,7 +167,8 @@ def _csv(rows: list[dict[str, Any]], columns: tuple[str, ...], path: Path) -> Pa
 
 def write_episode(episode: Episode, scenario: Scenario, out_dir: str | os.PathLike[str], *,
                   animation: bool = True) -> list[Path]:
-    """summary.json, steps.csv, obstacles.csv and (by default) animation.gif in ``out_dir``."""
+    """summary.json, steps.csv, obstacles.csv and (by default) animation.gif in ``out_dir``,
+    and animation.mp4 too where ffmpeg is installed."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written = [out / "summary.json"]
@@ -175,9 +176,11 @@ def write_episode(episode: Episode, scenario: Scenario, out_dir: str | os.PathLi
     written.append(_csv(episode.steps, STEP_COLUMNS, out / "steps.csv"))
     written.append(_csv(episode.obstacles, OBSTACLE_COLUMNS, out / "obstacles.csv"))
     if animation:
-        from hapf.sim.animation import animate
+        from hapf.sim import animation as anim
 
-        written.append(animate(episode, scenario, out / "animation.gif"))
+        written.append(anim.animate(episode, scenario, out / "animation.gif"))
+        if anim.ffmpeg_available():
+            written.append(anim.animate(episode, scenario, out / "animation.mp4"))
     return written
 
 
