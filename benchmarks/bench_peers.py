@@ -17,6 +17,8 @@ attractive gain scaled with the map), so every scale is the same problem.
   (a diagonal step costs the same as a straight one: an easier objective), python-tcod
   (SimpleGraph, integer costs; same objective up to rounding) and scikit-image's
   MCP_Geometric (its cost is the trapezoid model: compared with hapf's trapezoid).
+- A* one-shot at x1 and x4: plan_astar and a fresh AStarPlanner with default parameters
+  (length_weighted) on the Table 2 repulsive field, against pyastar2d on the same weights.
 - Hybrid end to end (occupancy -> EDT -> field -> A* -> path), its peak memory per cell
   at the largest scale (in a fresh process), and the batch speed-up on 2 threads.
 
@@ -182,6 +184,27 @@ def bench_scale(scale: int, repeats: int) -> list[dict[str, Any]]:
     record("A* trapezoid", {k_: v for k_, v in medians.items()
                             if k_ in ("hapf trapezoid (octile)", "MCP_Geometric")},
            "hapf trapezoid (octile)", agree)
+
+    # One-shot A* as a new user calls it (issue 15): default AStarParams but the cost
+    # model, on the Table 2 repulsive field; pyastar2d on the same weights (its own
+    # objective: a diagonal step costs what a straight one does).
+    u_rep = hapf.potential_field(d, goal, fp, attractive=False)
+    plain = hapf.AStarParams(cost_model="length_weighted")
+    rep_weights = np.where(occ, np.inf, 1.0 + u_rep).astype(np.float32)
+    one = hapf.plan_astar(occ, u_rep, start, goal, plain)
+    if scale in (1, 4):
+        def fresh() -> Any:
+            return hapf.AStarPlanner(occ, u_rep, plain).plan(start, goal)
+
+        medians = alternate({
+            "hapf plan_astar (defaults)": lambda: hapf.plan_astar(occ, u_rep, start, goal, plain),
+            "hapf AStarPlanner, fresh": fresh,
+            "pyastar2d": lambda: pyastar2d.astar_path(rep_weights, start, goal,
+                                                      allow_diagonal=True),
+        }, quick if scale < 4 else repeats)
+        record("A* one-shot, defaults", medians, "hapf plan_astar (defaults)",
+               f"hapf cost {one.cost:.6g}, {one.expansions} expansions; metrics computed on "
+               f"first read (min clearance {one.metrics.min_clearance:.3g})")
 
     # Hybrid end to end.
     medians = alternate({"hapf": lambda: hapf.plan_hybrid(occ, start, goal, fp)}, repeats)

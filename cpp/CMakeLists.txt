@@ -4,6 +4,7 @@ add_library(hapf_core STATIC
   src/fields.cpp
   src/paper_maps.cpp
   src/path_metrics.cpp
+  src/deferred_metrics.cpp
   src/dynamic_map.cpp
   src/dynamic_fields.cpp
   src/replanner.cpp

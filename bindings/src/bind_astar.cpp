@@ -49,7 +49,7 @@ void bind_astar(py::module_& m) {
            }),
            py::arg("occupancy"), py::arg("potential"), py::arg("params") = py::none(),
            "Planner on a 2-D bool/uint8 occupancy and a potential of the same shape (finite and "
-           ">= 0 on free cells, else ValueError). Both arrays are read in place when "
+           ">= 0 on free cells: each value the search reads is checked, else ValueError). Both arrays are read in place when "
            "C-contiguous (float64 for the potential) and kept alive by the planner.")
       .def(
           "plan",
@@ -59,9 +59,27 @@ void bind_astar(py::module_& m) {
             const Cell g = to_cell(goal, "goal");
             py::gil_scoped_release release;
             std::lock_guard<std::mutex> guard(self.lock);
-            return self.planner->plan(s, g, Heuristic::attractive_bound(attractive_gain));
+            // The metrics on first read (the planner's distance transform, once per planner):
+            // a fresh planner that is asked only for the path does not compute it.
+            AStarParams p = self.planner->params();
+            const bool metrics = p.compute_metrics;
+            p.compute_metrics = false;
+            self.planner->set_params(p);
+            AStarResult r = self.planner->plan(s, g, Heuristic::attractive_bound(attractive_gain));
+            p.compute_metrics = metrics;
+            self.planner->set_params(p);
+            if (metrics && r.status == PlanStatus::REACHED) {
+              PyAStarPlanner* owner = &self;  // kept alive by the result (keep_alive below)
+              const CellPath path = r.path;
+              r.deferred_metrics = std::make_shared<DeferredMetrics>([owner, path] {
+                std::lock_guard<std::mutex> again(owner->lock);
+                return owner->planner->metrics_of(path);
+              });
+            }
+            return r;
           },
           py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("attractive_gain") = 0.0,
+          py::keep_alive<0, 1>(),
           "The optimal path between two (row, col) cells; IndexError when one is off the grid. "
           "attractive_gain > 0 promises potential >= 1/2 attractive_gain |x - goal|^2 on free "
           "cells (a total field built for this goal) and tightens the heuristic; the path stays "
@@ -90,15 +108,24 @@ void bind_astar(py::module_& m) {
         require_same_shape(occ.array, "occupancy", pot.array, "potential");
         const Cell s = to_cell(start, "start");
         const Cell g = to_cell(goal, "goal");
-        const AStarParams p = params ? *params : AStarParams{};
+        AStarParams p = params ? *params : AStarParams{};
         py::gil_scoped_release release;
-        return plan_astar(occ.view(), pot.view(), s, g, p,
-                          Heuristic::attractive_bound(attractive_gain));
+        // The metrics on first read: a call that never reads them skips their distance
+        // transform (deferred_metrics.hpp); the values are the same.
+        const bool metrics = p.compute_metrics;
+        p.compute_metrics = false;
+        AStarResult r = plan_astar(occ.view(), pot.view(), s, g, p,
+                                   Heuristic::attractive_bound(attractive_gain));
+        if (metrics && r.status == PlanStatus::REACHED) {
+          r.deferred_metrics = DeferredMetrics::of_path(r.path.cast<double>(), occ.view(), pot.view());
+        }
+        return r;
       },
       py::arg("occupancy"), py::arg("potential"), py::arg("start"), py::arg("goal"),
       py::arg("params") = py::none(), py::kw_only(), py::arg("attractive_gain") = 0.0,
       "A* from start to goal, (row, col) cells, on a 2-D bool/uint8 occupancy and a potential of "
-      "the same shape (finite and >= 0 on free cells). The path is optimal for the cost model "
+      "the same shape (finite and >= 0 on free cells; each value the search reads is checked). "
+      "Metrics are computed on first read of result.metrics. The path is optimal for the cost model "
       "(heuristic_weight 1). attractive_gain as in AStarPlanner.plan. IndexError for a start or "
       "goal off the grid; ValueError for bad shapes, potentials or parameters.");
 }

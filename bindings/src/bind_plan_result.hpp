@@ -22,8 +22,14 @@ void bind_plan_result(py::class_<T>& cls, const char* path_doc) {
           "path", [](py::object self) { return matrix_view(static_cast<const Core&>(self.cast<const T&>()).path, self); },
           path_doc)
       .def_property_readonly(
-          "metrics", [](const T& t) { return static_cast<const Core&>(t).metrics; },
-          "PathMetrics of the path (zeros when not computed).")
+          "metrics",
+          [](const T& t) {
+            const Core& r = t;
+            py::gil_scoped_release release;  // deferred metrics run a distance transform
+            return r.path_metrics();
+          },
+          "PathMetrics of the path (zeros when not computed; a one-shot A* computes them on "
+          "first read).")
       .def_property_readonly(
           "iterations", [](const T& t) { return static_cast<const Core&>(t).iterations; },
           "Steps taken, for planners that step (APF); None for searches.")

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -16,20 +17,34 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-}  // namespace
+// The message for a bad potential value the search read: its value and its cell.
+[[noreturn]] void throw_bad_potential(double u, Index cell, Index cols) {
+  std::ostringstream msg;
+  msg << "potential must be finite and >= 0 on free cells, got " << u << " at (" << cell / cols
+      << ", " << cell % cols << ")";
+  throw std::invalid_argument(msg.str());
+}
 
-AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params,
-                           std::optional<FieldMap> distance)
-    : AStarPlanner(CheckedPotential::check(occupancy, potential), params, distance) {}
+}  // namespace
 
 AStarPlanner::AStarPlanner(CheckedPotential potential, const AStarParams& params,
                            std::optional<FieldMap> distance)
-    : occupancy_(potential.occupancy()),
-      potential_(potential.view()),
+    : AStarPlanner(potential.occupancy(), potential.view(), params, distance) {}
+
+AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params,
+                           std::optional<FieldMap> distance)
+    : occupancy_(occupancy),
+      potential_(potential),
       distance_view_(distance),
       params_(params),
       rows_(occupancy_.rows()),
       cols_(occupancy_.cols()) {
+  require_non_empty(rows_, cols_, "occupancy");
+  if (potential.rows() != rows_ || potential.cols() != cols_) {
+    throw std::invalid_argument("potential shape (" + std::to_string(potential.rows()) + ", " +
+                                std::to_string(potential.cols()) + ") differs from occupancy shape (" +
+                                std::to_string(rows_) + ", " + std::to_string(cols_) + ")");
+  }
   params_.validate();
   if (distance && (distance->rows() != rows_ || distance->cols() != cols_)) {
     throw std::invalid_argument("distance shape differs from occupancy shape");
@@ -79,6 +94,8 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
   const auto push = [&](double f, double g, Index cell) {
     open.push(open_entry(f, g, static_cast<std::uint32_t>(cell)));
   };
+  // The start's potential is read by the trapezoid model; the others' as they are reached.
+  if (!(pot[start_id] >= 0.0 && pot[start_id] < kInf)) throw_bad_potential(pot[start_id], start_id, cols);
   g_at[start_id] = 0.0;
   stamp_at[start_id] = open_mark;
   push(h(start_id / cols, start_id % cols), 0.0, start_id);
@@ -112,7 +129,9 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
     graph.for_each_successor(cur, r, c, [&](int k, Index next, Index nr, Index nc) {
       const std::uint32_t mark = stamp_at[next];
       if (mark == closed_mark) return;
-      const double tentative = g_here + edge_cost<Model>(kMoves[k].length, lambda, u_here, pot[next]);
+      const double u_next = pot[next];
+      if (!(u_next >= 0.0 && u_next < kInf)) throw_bad_potential(u_next, next, cols);
+      const double tentative = g_here + edge_cost<Model>(kMoves[k].length, lambda, u_here, u_next);
       if (mark != open_mark || tentative < g_at[next]) {
         stamp_at[next] = open_mark;
         g_at[next] = tentative;
@@ -194,10 +213,12 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
   }
   // Counted, not summed, so the length is exactly a + b sqrt 2.
   result.length = static_cast<double>(straight) + kSqrt2 * static_cast<double>(diagonal);
-  if (params_.compute_metrics) {
-    result.metrics = path_metrics(result.path.cast<double>(), distance(), potential_);
-  }
+  if (params_.compute_metrics) result.metrics = metrics_of(result.path);
   return result;
+}
+
+PathMetrics AStarPlanner::metrics_of(const CellPath& path) {
+  return path_metrics(path.cast<double>(), distance(), potential_);
 }
 
 AStarResult plan_astar(OccupancyView occupancy, FieldView potential, const Cell& start,

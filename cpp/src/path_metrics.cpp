@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace hapf {
 namespace {
@@ -56,19 +57,39 @@ PathMetrics path_metrics(const PathArray& path, FieldView distance, FieldView po
   if (distance.rows() != potential.rows() || distance.cols() != potential.cols()) {
     throw std::invalid_argument("path_metrics: distance and potential shapes differ");
   }
+  if (path.rows() == 0) return PathMetrics{};
+  std::vector<double> clearance(static_cast<size_t>(path.rows()));
+  for (Index i = 0; i < path.rows(); ++i) clearance[static_cast<size_t>(i)] = path_sample(path, i, distance);
+  return path_metrics(path, clearance, path_samples(path, potential), path_collision_free(path, distance));
+}
+
+double path_sample(const PathArray& path, Index i, FieldView field) {
+  const Cell c = nearest_cell(path(i, 0), path(i, 1), field.rows(), field.cols());
+  return c.row >= 0 ? field(c.row, c.col) : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<double> path_samples(const PathArray& path, FieldView field) {
+  std::vector<double> out(static_cast<size_t>(path.rows()));
+  for (Index i = 0; i < path.rows(); ++i) out[static_cast<size_t>(i)] = path_sample(path, i, field);
+  return out;
+}
+
+PathMetrics path_metrics(const PathArray& path, const std::vector<double>& clearance,
+                         const std::vector<double>& potential, bool collision_free) {
+  const auto n = static_cast<size_t>(path.rows());
+  if (clearance.size() != n || potential.size() != n) {
+    throw std::invalid_argument("path_metrics: one clearance and one potential sample per point");
+  }
   PathMetrics m;
-  if (path.rows() == 0) return m;
-  m.collision_free = path_collision_free(path, distance);
-  const auto sample = [&](FieldView field, Index i) {
-    const Cell c = nearest_cell(path(i, 0), path(i, 1), field.rows(), field.cols());
-    return c.row >= 0 ? field(c.row, c.col) : std::numeric_limits<double>::quiet_NaN();
-  };
+  if (n == 0) return m;
+  m.collision_free = collision_free;
   double clearance_sum = 0.0;
   m.min_clearance = std::numeric_limits<double>::infinity();
   double previous_heading = 0.0;
   bool have_heading = false;
   for (Index i = 0; i < path.rows(); ++i) {
-    const double d = sample(distance, i);
+    const auto k = static_cast<size_t>(i);
+    const double d = clearance[k];
     m.min_clearance = std::min(m.min_clearance, d);
     clearance_sum += d;
     if (i == 0) continue;
@@ -77,7 +98,7 @@ PathMetrics path_metrics(const PathArray& path, FieldView distance, FieldView po
     const double step = std::hypot(dr, dc);
     if (step == 0.0) continue;  // A repeated point has no heading.
     m.length += step;
-    m.potential_cost += step * 0.5 * (sample(potential, i - 1) + sample(potential, i));
+    m.potential_cost += step * 0.5 * (potential[k - 1] + potential[k]);
     const double heading = std::atan2(dr, dc);
     if (have_heading) {
       double turn = std::fabs(heading - previous_heading);

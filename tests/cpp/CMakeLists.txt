@@ -7,6 +7,7 @@ add_executable(hapf_tests
   test_fields.cpp
   test_paper_maps.cpp
   test_path_metrics.cpp
+  test_deferred_metrics.cpp
   test_dynamic_map.cpp
   test_dynamic_fields.cpp
   test_replanner.cpp

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -133,6 +135,29 @@ TEST(AStar, StatusesAndStartEqualsGoal) {
   EXPECT_EQ(same.path.rows(), 1);
   EXPECT_THROW(plan_astar(occ, u, {3, 0}, {0, 0}), std::out_of_range);
   EXPECT_THROW(plan_astar(occ, u, {0, 0}, {0, -1}), std::out_of_range);
+}
+
+TEST(AStar, ThePotentialIsCheckedWhereTheSearchReadsIt) {
+  // A corridor along row 0 of a 3 x 40 map, walled off from rows 1-2: a NaN in the closed
+  // part is never read and changes nothing; one on the corridor names its cell.
+  OccupancyArray occ = OccupancyArray::Zero(3, 40);
+  occ.row(1).setOnes();
+  FieldArray u = FieldArray::Constant(3, 40, 0.5);
+  const AStarResult clean = plan_astar(occ, u, {0, 0}, {0, 39});
+  u(2, 20) = std::nan("");
+  const AStarResult same = plan_astar(occ, u, {0, 0}, {0, 39});
+  EXPECT_EQ(same.status, PlanStatus::REACHED);
+  EXPECT_EQ(same.cost, clean.cost);
+  u(0, 20) = -2.0;
+  try {
+    plan_astar(occ, u, {0, 0}, {0, 39});
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("got -2 at (0, 20)"), std::string::npos) << e.what();
+  }
+  u(0, 20) = 0.5;
+  u(0, 0) = kInf;  // the start's own value, read by the trapezoid model
+  EXPECT_THROW(plan_astar(occ, u, {0, 0}, {0, 39}), std::invalid_argument);
 }
 
 TEST(AStar, PotentialAndParametersAreValidated) {

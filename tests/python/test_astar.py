@@ -300,3 +300,30 @@ def test_bounded_work_returns_a_status_instead_of_running_on():
     for name, value in (("max_expansions", -1), ("time_limit", -1.0), ("time_limit", math.nan)):
         with pytest.raises(ValueError, match=name):
             hapf.AStarParams(**{name: value})
+
+
+def test_one_shot_metrics_are_read_lazily_and_equal_the_eager_ones():
+    m = hapf.paper_map(1)
+    occ = np.ascontiguousarray(m.occupancy)
+    d = hapf.distance_transform(occ)
+    u = hapf.potential_field(d, m.goal, hapf.FieldParams(), attractive=False)
+    params = hapf.AStarParams(cost_model="length_weighted")
+    want = hapf.path_metrics(np.asarray(hapf.plan_astar(occ, u, m.start, m.goal, params).path,
+                                        float), d, u)
+    one_shot = hapf.plan_astar(occ.copy(), u.copy(), m.start, m.goal, params)
+    planner = hapf.AStarPlanner(occ.copy(), u.copy(), params)
+    reused = [planner.plan(m.start, m.goal) for _ in range(2)]
+    del planner  # the results keep what their metrics need alive
+    for r in (one_shot, *reused):
+        got = r.metrics
+        for name in ("length", "min_clearance", "mean_clearance", "smoothness",
+                     "potential_cost", "collision_free"):
+            assert getattr(got, name) == getattr(want, name), name
+    assert want.potential_cost > 0 and want.min_clearance >= 1
+    off = hapf.plan_astar(occ, u, m.start, m.goal,
+                          hapf.AStarParams(cost_model="length_weighted", compute_metrics=False))
+    assert off.metrics.length == 0.0 and off.cost == one_shot.cost
+    blocked = occ.copy()
+    blocked[:, 200:202] = True  # a wall across the map: no path, no metrics to defer
+    none = hapf.plan_astar(blocked, u, m.start, m.goal, params)
+    assert none.status == hapf.PlanStatus.NO_PATH and none.metrics.length == 0.0

@@ -5,10 +5,12 @@
 // Potential Field for Path Planning and Obstacle Avoidance", section 3.3 and Algorithm 2.
 //
 // The moves, the corner rule and the edge costs of the three cost models are the grid
-// graph's (grid_graph.hpp); the heuristics and their proofs are in heuristics.hpp. The
-// potential comes as a CheckedPotential (finite and >= 0 on free cells), so every edge
-// costs at least its length and the first expansion of the goal is optimal for the
-// chosen model.
+// graph's (grid_graph.hpp); the heuristics and their proofs are in heuristics.hpp. Every
+// potential value the search reads is checked to be finite and >= 0, so every edge it
+// relaxes costs at least its length and the first expansion of the goal is optimal for
+// the chosen model. Why there and not in an O(N) pass before it: the pass cost a third of
+// a one-shot search on map 1 at x4, for cells the search mostly never reads; a bad value
+// it reads throws before any result, naming its cell.
 //
 // The open list: with a consistent heuristic (weight 1) the popped f never decreases, so
 // it is a radix heap on the bits of f (R. K. Ahuja, K. Mehlhorn, J. B. Orlin, R. E.
@@ -64,7 +66,7 @@ class AStarPlanner {
   /// Views (not copies) of a checked potential with its occupancy and optionally the distance transform, all alive while the planner is.
   explicit AStarPlanner(CheckedPotential potential, const AStarParams& params = {},
                         std::optional<FieldMap> distance = std::nullopt);
-  /// The same for a potential not yet checked: it is checked here (O(N)); throws std::invalid_argument naming a bad cell.
+  /// The same for a potential not yet checked: each value the search reads is checked (std::invalid_argument naming a bad cell); shapes are checked here.
   AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params = {},
                std::optional<FieldMap> distance = std::nullopt);
   /// Convenience: views of arrays that outlive the planner.
@@ -74,6 +76,9 @@ class AStarPlanner {
   /// The optimal path from start to goal under `heuristic`; throws std::out_of_range when either is off the grid.
   AStarResult plan(const Cell& start, const Cell& goal,
                    const Heuristic& heuristic = Heuristic::grid_distance());
+
+  /// path_metrics of `path` on this planner's map and potential, the distance transform computed once per planner (what compute_metrics gives).
+  PathMetrics metrics_of(const CellPath& path);
 
   /// The current parameters.
   const AStarParams& params() const { return params_; }

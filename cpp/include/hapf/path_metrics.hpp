@@ -3,6 +3,8 @@
 
 #include "hapf/grid.hpp"
 
+#include <vector>
+
 namespace hapf {
 
 /// A path as N x 2 (row, col) points in cell coordinates (cell (r, c) has its centre at (r, c)).
@@ -20,6 +22,16 @@ struct PathMetrics {
 
 /// Metrics of `path` on a map whose obstacles are the cells where `distance` is 0.
 PathMetrics path_metrics(const PathArray& path, FieldView distance, FieldView potential);
+
+/// The value of `field` at the nearest cell of point i of `path` (NaN off the grid).
+double path_sample(const PathArray& path, Index i, FieldView field);
+
+/// path_sample at every point of `path`.
+std::vector<double> path_samples(const PathArray& path, FieldView field);
+
+/// Metrics from one clearance and one potential sample per point of `path`, and its collision test (what path_metrics computes them from).
+PathMetrics path_metrics(const PathArray& path, const std::vector<double>& clearance,
+                         const std::vector<double>& potential, bool collision_free);
 
 /// True when every point of `path` and every sample every 1/4 cell along its segments is a free cell.
 bool path_collision_free(const PathArray& path, FieldView distance);

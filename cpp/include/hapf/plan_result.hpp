@@ -3,11 +3,13 @@
 // so callers read every result the same way.
 #pragma once
 
+#include "hapf/deferred_metrics.hpp"
 #include "hapf/grid.hpp"
 #include "hapf/path_metrics.hpp"
 #include "hapf/plan_status.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 namespace hapf {
@@ -24,6 +26,10 @@ struct PlanResult {
   std::optional<std::int64_t> iterations;   ///< Steps taken, for planners that step; empty otherwise.
   std::optional<std::int64_t> expansions;   ///< Cells expanded, for searches; empty otherwise.
   OccupancyArray expanded;                  ///< 1 where a cell was expanded, when recorded; else empty.
+  std::shared_ptr<const DeferredMetrics> deferred_metrics;  ///< When set, the metrics to read instead of `metrics`, computed on first read.
+
+  /// The metrics: the deferred ones when set (computing them on the first call), else `metrics`.
+  const PathMetrics& path_metrics() const { return deferred_metrics ? deferred_metrics->get() : metrics; }
 };
 
 }  // namespace hapf

@@ -1,0 +1,42 @@
+// Path metrics computed when first read. A one-shot search from Python returns its result
+// with these instead of the metrics themselves, so that a call that never reads them does
+// not pay for the distance transform they need (three times the search on map 1).
+// The values are those path_metrics gives, computed from the same inputs.
+#pragma once
+
+#include "hapf/grid.hpp"
+#include "hapf/path_metrics.hpp"
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace hapf {
+
+/// Path metrics computed once, on the first get(); safe to read from several threads.
+class DeferredMetrics {
+ public:
+  /// Metrics that `compute` gives when first asked for.
+  explicit DeferredMetrics(std::function<PathMetrics()> compute) : compute_(std::move(compute)) {}
+
+  /// Metrics of `path` on `occupancy` (copied now) and `potential` (sampled at the points now): path_metrics with the distance transform of the copy.
+  static std::shared_ptr<DeferredMetrics> of_path(const PathArray& path, OccupancyView occupancy,
+                                                  FieldView potential);
+
+  /// The metrics: computed on the first call, then kept.
+  const PathMetrics& get() const {
+    std::call_once(once_, [this] {
+      value_ = compute_();
+      compute_ = nullptr;  // what it held (a copy of the map) is no longer needed
+    });
+    return value_;
+  }
+
+ private:
+  mutable std::function<PathMetrics()> compute_;
+  mutable std::once_flag once_;
+  mutable PathMetrics value_;
+};
+
+}  // namespace hapf
