@@ -53,12 +53,40 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
   if (rows_ * cols_ > static_cast<Index>(std::numeric_limits<std::uint32_t>::max())) {
     throw std::invalid_argument("occupancy has more than 2^32 - 1 cells");
   }
+  // Why a spare: a fresh planner's stamps must start at zero, and zeroing them (or the
+  // kernel's faulting in zeroed pages) was 8 % of a one-shot query on map 1 at x4; the
+  // plain way to call plan_astar, query after query on maps of one size, then pays it
+  // once per thread. The stamps stay valid: the generation goes on from the last planner.
+  Spare& kept = spare();
+  if (kept.cells == rows_ * cols_ && kept.g) {
+    g_ = std::move(kept.g);
+    from_ = std::move(kept.from);
+    stamp_ = std::move(kept.stamp);
+    generation_ = kept.generation;
+    kept.cells = 0;
+    return;
+  }
   require_memory(rows_, cols_, 13.0, "AStarPlanner");  // g (8), move (1), stamp (4)
   const auto n = static_cast<size_t>(rows_ * cols_);
   g_.reset(new double[n]);
   from_.reset(new std::uint8_t[n]);
   stamp_.reset(static_cast<std::uint32_t*>(std::calloc(n, sizeof(std::uint32_t))));
   if (!stamp_) throw std::bad_alloc();
+}
+
+AStarPlanner::~AStarPlanner() {
+  if (!g_ || !from_ || !stamp_ || rows_ * cols_ > kSpareCells) return;
+  Spare& kept = spare();
+  kept.g = std::move(g_);
+  kept.from = std::move(from_);
+  kept.stamp = std::move(stamp_);
+  kept.generation = generation_;
+  kept.cells = rows_ * cols_;
+}
+
+AStarPlanner::Spare& AStarPlanner::spare() {
+  thread_local Spare kept;
+  return kept;
 }
 
 AStarPlanner::AStarPlanner(const OccupancyArray& occupancy, const FieldArray& potential,

@@ -137,6 +137,36 @@ TEST(AStar, StatusesAndStartEqualsGoal) {
   EXPECT_THROW(plan_astar(occ, u, {0, 0}, {0, -1}), std::out_of_range);
 }
 
+TEST(AStar, APlannerOnTheBuffersOfADestroyedOneFindsTheSameAsOnFreshOnes) {
+  // Two maps of one size: planners on the second, one built while a planner of the first
+  // still holds its buffers (fresh ones) and one after it is destroyed (its buffers).
+  std::mt19937 rng(21);
+  OccupancyArray first = OccupancyArray::Zero(30, 41);
+  OccupancyArray second = OccupancyArray::Zero(30, 41);
+  for (Index i = 0; i < first.size(); ++i) {
+    first.data()[i] = rng() % 5 == 0;
+    second.data()[i] = rng() % 4 == 0;
+  }
+  first(0, 0) = second(0, 0) = first(29, 40) = second(29, 40) = 0;
+  const FieldArray u = FieldArray::Constant(30, 41, 0.25);
+  AStarResult fresh;
+  {
+    AStarPlanner a(first, u);
+    a.plan({0, 0}, {29, 40});
+    AStarPlanner b(second, u);  // a still holds its buffers: b allocates
+    fresh = b.plan({0, 0}, {29, 40});
+  }
+  for (int round = 0; round < 3; ++round) {
+    { AStarPlanner a(first, u); a.plan({0, 0}, {29, 40}); a.plan({29, 40}, {0, 0}); }
+    AStarPlanner b(second, u);  // a's buffers, stamps and all
+    const AStarResult again = b.plan({0, 0}, {29, 40});
+    EXPECT_EQ(again.status, fresh.status);
+    EXPECT_EQ(again.cost, fresh.cost);
+    EXPECT_EQ(again.expansions, fresh.expansions);
+    EXPECT_EQ(again.path, fresh.path);
+  }
+}
+
 TEST(AStar, ThePotentialIsCheckedWhereTheSearchReadsIt) {
   // A corridor along row 0 of a 3 x 40 map, walled off from rows 1-2: a NaN in the closed
   // part is never read and changes nothing; one on the corridor names its cell.

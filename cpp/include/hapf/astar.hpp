@@ -119,6 +119,24 @@ class AStarPlanner {
   std::unique_ptr<std::uint8_t[]> from_;
   std::unique_ptr<std::uint32_t[], FreeDeleter> stamp_;
   std::uint32_t generation_ = 0;
+  // The search state of a destroyed planner, kept by its thread for the next planner of
+  // the same number of cells (astar.cpp says why).
+  struct Spare {
+    Index cells = 0;
+    std::unique_ptr<double[]> g;
+    std::unique_ptr<std::uint8_t[]> from;
+    std::unique_ptr<std::uint32_t[], FreeDeleter> stamp;
+    std::uint32_t generation = 0;
+  };
+  static Spare& spare();
+
+ public:
+  /// Cells up to which a destroyed planner's buffers (13 bytes a cell) are kept by its thread for the next planner of that size.
+  static constexpr Index kSpareCells = Index{8} << 20;
+  AStarPlanner(const AStarPlanner&) = delete;             ///< Not copyable: it owns its buffers.
+  AStarPlanner& operator=(const AStarPlanner&) = delete;  ///< Not copyable.
+  /// Hands its buffers to its thread's spare (maps up to kSpareCells cells).
+  ~AStarPlanner();
 };
 
 /// One query on a new planner: the optimal path from start to goal on `potential` under `heuristic`.
