@@ -117,6 +117,8 @@ class ObstacleLayer:
         cols = self.map.shape[1]
         now = np.unique(_keys(np.asarray(cells, dtype=np.int64).reshape(-1, 2), cols))
         before = self._held.get(index, np.zeros(0, dtype=np.int64))
+        if np.array_equal(now, before):
+            return None  # the same cells (a shape that moved less than a cell, or stands)
         self._held[index] = now
         came = np.setdiff1d(now, before, assume_unique=True)
         left = np.setdiff1d(before, now, assume_unique=True)

@@ -1,7 +1,9 @@
 // libFuzzer target: A* against an independent Dijkstra on arbitrary small grids, every
-// cost model, 4/8-connectivity, with and without corner cutting; invalid potentials must
-// be refused with std::invalid_argument. Bytes: rows, cols (1-12), model, flags, lambda,
-// start, goal, then per cell an occupancy bit and a potential byte (254: -1, 255: NaN).
+// cost model, 4/8-connectivity, with and without corner cutting. An invalid potential
+// value the search reads must be refused with std::invalid_argument; one it never reads
+// cannot change its run, so its result must then be Dijkstra's with those values made
+// valid (and large). Bytes: rows, cols (1-12), model, flags, lambda, start, goal, then per
+// cell an occupancy bit and a potential byte (254: -1, 255: NaN).
 #include "hapf/astar.hpp"
 
 #include <cmath>
@@ -78,12 +80,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!invalid) __builtin_trap();  // refused a valid potential
     return 0;
   }
-  if (invalid) __builtin_trap();  // accepted an invalid potential
   if (occ(s.row, s.col) || occ(t.row, t.col)) {
     if (r.status != PlanStatus::START_BLOCKED && r.status != PlanStatus::GOAL_BLOCKED) __builtin_trap();
     return 0;
   }
-  const double want = dijkstra(occ, u, s, t, p);
+  // Accepted: the bad values were never read, so the same run would follow from any valid
+  // ones there; large ones keep Dijkstra's optimum off those cells, as A*'s was.
+  FieldArray valid = u;
+  for (Index i = 0; i < valid.size(); ++i) {
+    if (occ.data()[i] == 0 && !(valid.data()[i] >= 0.0 && std::isfinite(valid.data()[i]))) valid.data()[i] = 1e6;
+  }
+  const double want = dijkstra(occ, valid, s, t, p);
   if (std::isinf(want) != (r.status == PlanStatus::NO_PATH)) __builtin_trap();
   if (!std::isinf(want) && std::fabs(r.cost - want) > 1e-9 * std::fmax(1.0, want)) __builtin_trap();
   if (r.expansions > occ.size()) __builtin_trap();

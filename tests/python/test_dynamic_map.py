@@ -138,3 +138,7 @@ def test_moving_obstacles_as_cell_changes():
     assert m.occupancy[5, 7] and m.occupancy[5, 4] and m.occupancy[5, 3]
     assert not m.occupancy[5, 6] and m.occupancy[5, 9]
     np.testing.assert_array_equal(m.distance, hapf.distance_transform(m.occupancy))
+    # A move within the same cells is no update at all.
+    version = m.version
+    assert layer.move_to(0, (5.0, 9.0)) is None and m.version == version
+    assert layer.move_to(0, (5.0, 10.0)) is not None and m.version > version

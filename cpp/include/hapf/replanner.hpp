@@ -1,29 +1,39 @@
-// Incremental replanning on a changing map: D* Lite over the grid graph, on the hybrid's
-// potential cost, repairing its previous search after the map changes and the start moves.
-//
-// Reference: S. Koenig and M. Likhachev, "D* Lite", AAAI 2002, the optimised version
-// (Figure 4): a backward search from the goal with g and rhs values, a priority queue
-// keyed [min(g, rhs) + h(s_start, s) + k_m; min(g, rhs)], and k_m raised by h(s_last,
-// s_start) whenever the start has moved, so that queued keys stay lower bounds.
+// Incremental replanning on a changing map, over the grid graph, on the hybrid's potential
+// cost: it repairs its previous search after the map changes and the start moves. Two
+// searches share the code, mirrored (the template flag Forward):
+// - LPA* (the default): S. Koenig, M. Likhachev and D. Furcy, "Lifelong Planning A*",
+//   Artificial Intelligence 155, 2004. A forward search from the start with g and rhs
+//   values and keys [min(g, rhs) + h(s); min(g, rhs)], h the forward search's bound to
+//   the goal (heuristics.hpp), so that it settles the thin band plan_hybrid's A* does.
+//   When the start moves, the search is re-rooted there (step 2).
+// - D* Lite: S. Koenig and M. Likhachev, "D* Lite", AAAI 2002, the optimised version
+//   (Figure 4): a backward search from the goal, keys [min(g, rhs) + h(s_start, s) + k_m;
+//   min(g, rhs)], and k_m raised by h(s_last, s_start) whenever the start has moved, so
+//   that queued keys stay lower bounds. Its costs to the goal survive any move.
 //
 // The steps of plan(start):
 // 1. Bring the fields up to date with the map (dynamic_fields.hpp) and find the cells
-//    whose outgoing edges may have changed: those whose potential or occupancy changed,
-//    and their neighbours (an edge's cost reads both ends, and the corner rule the two
-//    cells a diagonal passes).
-// 2. Repair or start afresh. A repair updates every such cell; when there are more of
-//    them than the last fresh search expanded, a fresh search is cheaper, and it is run.
+//    whose edges may have changed: those whose potential or occupancy changed, and their
+//    neighbours (an edge's cost reads both ends, and the corner rule the two cells a
+//    diagonal passes).
+// 2. Repair or start afresh. When the change's box holds more cells the search has
+//    reached than the last fresh search expanded, a fresh search is cheaper, and it is
+//    run; so is one (LPA*) when the start moved to a cell the search has no cost for.
 //    A repair that goes on to expand more cells than the last fresh search is dropped
-//    for a fresh search too (the result's `repaired` says which it was).
-// 3. For each changed cell u, rhs(u) = min over successors s' of c(u, s') + g(s') (or
-//    +inf on an obstacle), then UpdateVertex(u). Why recompute instead of the paper's
-//    c_old test: the old costs would have to be kept for every changed edge, and the
-//    recompute is exact whatever changed.
+//    for a fresh search too (the result's `repaired` says which it was). LPA* re-roots
+//    at a moved start by pinning its rhs at its cost from the old start and releasing
+//    the old one: every cost through the new start stays right, offset by a constant.
+// 3. For each changed cell u within a step of a reached one, rhs(u) from its neighbours
+//    (D* Lite: min over successors s' of c(u, s') + g(s'); LPA*: min over predecessors p
+//    of g(p) + c(p, u); +inf on an obstacle), then UpdateVertex(u). Why recompute
+//    instead of the paper's c_old test: the old costs would have to be kept for every
+//    changed edge, and the recompute is exact whatever changed.
 // 4. ComputeShortestPath, bounded by max_expansions and time_limit (each search).
-// 5. The path: from the start, always to the successor minimising c(s, s') + g(s').
+// 5. The path: D* Lite from the start, always to the successor minimising c(s, s') +
+//    g(s'); LPA* from the goal back, always to the predecessor minimising g(p) + c(p, s).
 //
 // Edges and costs are the grid graph's (grid_graph.hpp) for every cost model and both
-// connectivities. h(a, b) is the pairwise bound of heuristics.hpp: the grid distance
+// connectivities. D* Lite's h(a, b) is the pairwise bound of heuristics.hpp: the grid distance
 // (octile, or Manhattan when 4-connected) plus, on the total field, c times the length of
 // the shortest way between a and b on the cone that the attractive potential makes of the
 // plane. It is a lower bound on the cost of any path between the two cells, either way,
