@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <pthread.h>
@@ -159,9 +160,33 @@ int num_threads(Index work, Index grain) {
   return static_cast<int>(std::min<Index>(limit, useful));
 }
 
+namespace {
+
+// Until when loops run serially because callers met at the pool: steady-clock ticks.
+std::atomic<std::int64_t> g_contended_until{0};
+
+std::int64_t now_ticks() { return std::chrono::steady_clock::now().time_since_epoch().count(); }
+
+}  // namespace
+
 void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>& body) {
   const int threads = num_threads(n, grain);
-  if (threads <= 1 || !Pool::instance().try_run(threads, n, body)) body(0, n);
+  // Why a window: independent calls from two Python threads take turns at the pool, so
+  // the one holding it spreads its loop over the cores that the other needs, and the
+  // workers' spin after each round takes more. Once a loop finds the pool busy, every
+  // loop runs on its caller's thread for the next 20 ms (renewed while callers keep
+  // meeting): concurrent callers then each get a core, and a lone caller gets the pool
+  // back 20 ms after the others stop.
+  if (threads <= 1 || now_ticks() < g_contended_until.load(std::memory_order_relaxed)) {
+    body(0, n);
+    return;
+  }
+  if (!Pool::instance().try_run(threads, n, body)) {
+    const auto window = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::milliseconds(20));
+    g_contended_until.store(now_ticks() + window.count(), std::memory_order_relaxed);
+    body(0, n);
+  }
 }
 
 }  // namespace hapf
