@@ -61,13 +61,19 @@ void bind_astar(py::module_& m) {
             std::lock_guard<std::mutex> guard(self.lock);
             // The metrics on first read (the planner's distance transform, once per planner):
             // a fresh planner that is asked only for the path does not compute it.
-            AStarParams p = self.planner->params();
-            const bool metrics = p.compute_metrics;
+            const AStarParams kept = self.planner->params();
+            AStarParams p = kept;
             p.compute_metrics = false;
             self.planner->set_params(p);
-            AStarResult r = self.planner->plan(s, g, Heuristic::attractive_bound(attractive_gain));
-            p.compute_metrics = metrics;
-            self.planner->set_params(p);
+            AStarResult r;
+            try {
+              r = self.planner->plan(s, g, Heuristic::attractive_bound(attractive_gain));
+            } catch (...) {
+              self.planner->set_params(kept);  // a failed query leaves the parameters as they were
+              throw;
+            }
+            self.planner->set_params(kept);
+            const bool metrics = kept.compute_metrics;
             if (metrics && r.status == PlanStatus::REACHED) {
               PyAStarPlanner* owner = &self;  // kept alive by the result (keep_alive below)
               const CellPath path = r.path;

@@ -18,9 +18,7 @@ std::shared_ptr<DeferredMetrics> DeferredMetrics::of_path(const PathArray& path,
   return std::make_shared<DeferredMetrics>([path, occ, u] {
     if (path.rows() == 0) return PathMetrics{};
     const FieldArray distance = distance_transform(*occ);
-    std::vector<double> clearance(static_cast<size_t>(path.rows()));
-    for (Index i = 0; i < path.rows(); ++i) clearance[static_cast<size_t>(i)] = path_sample(path, i, distance);
-    return path_metrics(path, clearance, *u, path_collision_free(path, distance));
+    return path_metrics(path, path_samples(path, distance), *u, path_collision_free(path, distance));
   });
 }
 

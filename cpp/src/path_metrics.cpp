@@ -58,9 +58,8 @@ PathMetrics path_metrics(const PathArray& path, FieldView distance, FieldView po
     throw std::invalid_argument("path_metrics: distance and potential shapes differ");
   }
   if (path.rows() == 0) return PathMetrics{};
-  std::vector<double> clearance(static_cast<size_t>(path.rows()));
-  for (Index i = 0; i < path.rows(); ++i) clearance[static_cast<size_t>(i)] = path_sample(path, i, distance);
-  return path_metrics(path, clearance, path_samples(path, potential), path_collision_free(path, distance));
+  return path_metrics(path, path_samples(path, distance), path_samples(path, potential),
+                      path_collision_free(path, distance));
 }
 
 double path_sample(const PathArray& path, Index i, FieldView field) {

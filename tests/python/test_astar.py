@@ -327,3 +327,13 @@ def test_one_shot_metrics_are_read_lazily_and_equal_the_eager_ones():
     blocked[:, 200:202] = True  # a wall across the map: no path, no metrics to defer
     none = hapf.plan_astar(blocked, u, m.start, m.goal, params)
     assert none.status == hapf.PlanStatus.NO_PATH and none.metrics.length == 0.0
+
+
+def test_a_failed_planner_query_leaves_its_parameters_as_they_were():
+    occ = np.zeros((3, 4), bool)
+    u = np.zeros((3, 4))
+    u[0, 1] = np.nan  # read by the first expansion
+    planner = hapf.AStarPlanner(occ, u, hapf.AStarParams(compute_metrics=True))
+    with pytest.raises(ValueError, match=r"at \(0, 1\)"):
+        planner.plan((0, 0), (2, 3))
+    assert planner.params.compute_metrics is True
