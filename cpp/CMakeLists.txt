@@ -21,6 +21,7 @@ add_library(hapf_core STATIC
   src/path_smoothing.cpp
   src/parallel.cpp
   src/memory.cpp
+  src/field_pool.cpp
 )
 add_library(hapf::core ALIAS hapf_core)
 target_include_directories(hapf_core PUBLIC

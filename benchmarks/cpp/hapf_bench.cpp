@@ -11,6 +11,7 @@
 #include "hapf/distance_transform.hpp"
 #include "hapf/dynamic_fields.hpp"
 #include "hapf/dynamic_map.hpp"
+#include "hapf/field_pool.hpp"
 #include "hapf/fields.hpp"
 #include "hapf/hybrid.hpp"
 #include "hapf/paper_maps.hpp"
@@ -88,6 +89,33 @@ void BM_FieldAssembly(benchmark::State& state) {
   for (auto _ : state) {
     FieldArray u = potential_field(d, p.goal, p.table2);
     benchmark::DoNotOptimize(u.data());
+  }
+  cells_counter(state, p.occupancy.size());
+}
+
+// The transform with the field fused into its last pass, as plan_hybrid builds them,
+// the buffers handed back to the field pool after each iteration as a result's are.
+void BM_DistanceAndField(benchmark::State& state) {
+  const Problem& p = paper_problem(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    DistanceAndField f = distance_and_potential(p.occupancy, p.goal, p.table2);
+    benchmark::DoNotOptimize(f.field.data());
+    recycle_field(f.distance);
+    recycle_field(f.field);
+  }
+  cells_counter(state, p.occupancy.size());
+}
+
+// The floor issue 15 measures against: one float64 read-and-write pass over the grid,
+// b = a + 1 on one thread into a buffer already mapped (numpy's np.add(a, 1.0, out=b)).
+void BM_MemoryPass(benchmark::State& state) {
+  const Problem& p = paper_problem(static_cast<int>(state.range(0)));
+  const FieldArray a = FieldArray::Constant(p.occupancy.rows(), p.occupancy.cols(), 1.0);
+  FieldArray b(a.rows(), a.cols());
+  for (auto _ : state) {
+    b = a + 1.0;
+    benchmark::DoNotOptimize(b.data());
+    benchmark::ClobberMemory();
   }
   cells_counter(state, p.occupancy.size());
 }
@@ -383,6 +411,8 @@ const int kRegistered = [] {
 
 BENCHMARK(BM_DistanceTransform)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FieldAssembly)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DistanceAndField)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MemoryPass)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ComputeFields)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Apf)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AStar)

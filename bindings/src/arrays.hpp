@@ -2,6 +2,7 @@
 #pragma once
 
 #include "hapf/grid.hpp"
+#include "hapf/field_pool.hpp"
 #include "hapf/memory.hpp"
 #include "hapf/path_metrics.hpp"
 
@@ -10,7 +11,6 @@
 
 #include <algorithm>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 #include <utility>
@@ -144,9 +144,7 @@ inline py::array occupancy_view(const OccupancyArray& occupancy, py::handle owne
   return a;
 }
 
-/// Output buffers that numpy has released, kept for reuse (at most 4, 256 MiB in all).
-/// Why: a fresh multi-MB buffer costs a page fault per 4 KiB on every call (glibc maps
-/// large blocks anew each time), as much as a whole distance transform of a small map.
+/// Output buffers for numpy, drawn from and handed back to the core's pool (field_pool.hpp).
 class FieldRecycler {
  public:
   static FieldRecycler& instance() {
@@ -155,36 +153,13 @@ class FieldRecycler {
   }
   /// A rows x cols buffer (contents undefined), reused when one of that size is kept.
   std::unique_ptr<FieldArray> take(Index rows, Index cols) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      for (auto it = kept_.begin(); it != kept_.end(); ++it) {
-        if ((*it)->size() == rows * cols) {
-          std::unique_ptr<FieldArray> buffer = std::move(*it);
-          kept_.erase(it);
-          bytes_ -= static_cast<size_t>(buffer->size()) * sizeof(double);
-          buffer->resize(rows, cols);  // same size: no reallocation
-          return buffer;
-        }
-      }
-    }
-    return std::make_unique<FieldArray>(dense_field(rows, cols));
+    return std::make_unique<FieldArray>(pooled_field(rows, cols));
   }
-  /// Keeps `buffer` for reuse if there is room, else frees it.
+  /// Hands `buffer`'s storage to the pool and deletes the emptied array.
   void give(FieldArray* buffer) {
-    const size_t bytes = static_cast<size_t>(buffer->size()) * sizeof(double);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (kept_.size() < 4 && bytes_ + bytes <= (size_t{256} << 20)) {
-      kept_.emplace_back(buffer);
-      bytes_ += bytes;
-    } else {
-      delete buffer;
-    }
+    recycle_field(*buffer);
+    delete buffer;
   }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<FieldArray>> kept_;
-  size_t bytes_ = 0;
 };
 
 /// Hands a field to numpy without a copy: the array owns the Eigen storage, which goes

@@ -1,4 +1,5 @@
 #include "arrays.hpp"
+#include "hapf/field_pool.hpp"
 #include "hapf/memory.hpp"
 #include "hapf/parallel.hpp"
 
@@ -26,6 +27,12 @@ void bind_parallel(py::module_& m) {
       "sizes, before allocating. 0, the default, means the memory available at the time.");
   m.def("get_memory_limit", []() { return memory_limit(); },
         "Bytes one call may allocate at the moment.");
+  m.def("kept_buffer_bytes", []() { return field_pool_bytes(); },
+        "Bytes of released field buffers kept for the next call of their size (at most 256 MiB): "
+        "a repeated call then writes into memory already mapped instead of faulting in fresh pages.");
+  m.def(
+      "release_kept_buffers", []() { clear_field_pool(); },
+      "Frees the field buffers kept for reuse (kept_buffer_bytes() becomes 0).");
   m.def(
       "get_num_threads", []() { return num_threads(1 << 30, 1); },
       "Threads that one call's grid passes use at most.");

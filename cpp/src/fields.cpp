@@ -1,9 +1,11 @@
 #include "hapf/fields.hpp"
 
 #include "hapf/distance_transform.hpp"
+#include "hapf/field_pool.hpp"
 #include "hapf/memory.hpp"
 #include "hapf/parallel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -58,57 +60,90 @@ double repulsive_potential(double distance, const FieldParams& params) {
 
 namespace {
 
-// Rows [r0, r1) of U_att and U_rep (either may be null) and of their sum, from the
-// distance, fused in one pass so that each cell is read once. Why fused: the arrays
-// written are the whole cost; numpy's version makes about ten passes. Written as
-// whole-row selects, without branches, so that the compiler vectorises it; the result
-// equals repulsive_potential() cell for cell (checked by the tests).
+// Rows of U_att and U_rep (either may be null) and of their sum, from the distance,
+// fused in one pass so that each cell is read once. Why fused: the arrays written are
+// the whole cost; numpy's version makes about ten passes. Written as whole-row selects,
+// without branches, so that the compiler vectorises it; the result equals
+// repulsive_potential() cell for cell (checked by the tests). Built once per call and
+// shared read-only by the threads: the column offsets (c - goal.col)^2 are computed once.
+class RowAssembler {
+ public:
+  using Row = Eigen::Array<double, 1, Eigen::Dynamic>;
+
+  // Columns [c0, c1) of each row (all by default); the outputs are full-width arrays.
+  RowAssembler(Index width, const Cell& goal, const FieldParams& params, Index c0 = 0,
+               Index c1 = -1)
+      : params_(params), goal_(goal), width_(width), c0_(c0), cols_((c1 < 0 ? width : c1) - c0),
+        dc2_(cols_) {
+    for (Index c = 0; c < cols_; ++c) {
+      const double dc = static_cast<double>(c0_ + c - goal_.col);
+      dc2_(c) = dc * dc;
+    }
+  }
+
+  // Rows [r0, r1).
+  void rows(FieldView distance, Index r0, Index r1, double* attractive, double* repulsive,
+            double* total, bool with_attractive) const {
+    const double half_xi = 0.5 * params_.attractive_gain;
+    const double half_eta = 0.5 * params_.repulsive_gain;
+    const double rho0 = params_.influence_distance;
+    // Row buffers allocated once per call, not per row.
+    Row rep(cols_), rho(cols_), att(cols_);
+    for (Index r = r0; r < r1; ++r) {
+      const double dr = static_cast<double>(r - goal_.row);
+      const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride() + c0_, cols_);
+      rho = d / params_.distance_scale + params_.distance_offset;
+      // The same cases and arithmetic as repulsive_potential, a row at a time.
+      if (half_eta == 0.0) {
+        rep = (rho == 0.0).select(kInf, Row::Zero(cols_));
+      } else {
+        // The excess 1/rho - 1/rho0, then (half_eta * excess) * excess in that order, so
+        // that the roundings are repulsive_potential's.
+        if (std::isinf(rho0)) {
+          rep = rho.inverse();
+          rep = (rho == 0.0).select(kInf, (rho < rho0).select((half_eta * rep) * rep, 0.0));
+        } else {
+          // Why in blocks: most cells lie beyond the reach rho0, where U_rep is exactly 0,
+          // and a block with none inside it skips the two divisions per cell.
+          for (Index b = 0; b < cols_; b += kBlock) {
+            const Index n = std::min(kBlock, cols_ - b);
+            auto rb = rho.segment(b, n);
+            auto out = rep.segment(b, n);
+            if ((rb < rho0).any()) {
+              out = (rho0 - rb) / (rb * rho0);
+              out = (rb == 0.0).select(kInf, (rb < rho0).select((half_eta * out) * out, 0.0));
+            } else {
+              out.setZero();  // rho >= rho0 > 0 throughout: no barrier, no repulsion
+            }
+          }
+        }
+      }
+      const Index at = r * width_ + c0_;
+      Eigen::Map<Row> out(total + at, cols_);
+      if (attractive || with_attractive) att = half_xi * (dc2_ + dr * dr);
+      if (attractive) Eigen::Map<Row>(attractive + at, cols_) = att;
+      if (with_attractive) {
+        out = att + rep;
+      } else {
+        out = rep;
+      }
+      if (repulsive) Eigen::Map<Row>(repulsive + at, cols_) = rep;
+    }
+  }
+
+ private:
+  static constexpr Index kBlock = 32;  // cells tested together for the reach
+  FieldParams params_;
+  Cell goal_;
+  Index width_, c0_, cols_;
+  Row dc2_;
+};
+
 void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& params, Index r0,
                    Index r1, double* attractive, double* repulsive, double* total,
                    bool with_attractive, Index c0 = 0, Index c1 = -1) {
-  // Columns [c0, c1) of each row (all by default); the outputs are full-width arrays.
-  using Row = Eigen::Array<double, 1, Eigen::Dynamic>;
-  const Index width = distance.cols();
-  if (c1 < 0) c1 = width;
-  const Index cols = c1 - c0;
-  const double half_xi = 0.5 * params.attractive_gain;
-  const double half_eta = 0.5 * params.repulsive_gain;
-  Row dc2(cols);
-  for (Index c = 0; c < cols; ++c) {
-    const double dc = static_cast<double>(c0 + c - goal.col);
-    dc2(c) = dc * dc;
-  }
-  // Row buffers allocated once per call, not per row.
-  Row rep(cols), rho(cols), att(cols);
-  const double rho0 = params.influence_distance;
-  for (Index r = r0; r < r1; ++r) {
-    const double dr = static_cast<double>(r - goal.row);
-    const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride() + c0, cols);
-    rho = d / params.distance_scale + params.distance_offset;
-    // The same cases and arithmetic as repulsive_potential, a row at a time.
-    if (half_eta == 0.0) {
-      rep = (rho == 0.0).select(kInf, Row::Zero(cols));
-    } else {
-      // The excess 1/rho - 1/rho0, then (half_eta * excess) * excess in that order, so
-      // that the roundings are repulsive_potential's.
-      if (std::isinf(rho0)) {
-        rep = rho.inverse();
-      } else {
-        rep = (rho0 - rho) / (rho * rho0);
-      }
-      rep = (rho == 0.0).select(kInf, (rho < rho0).select((half_eta * rep) * rep, 0.0));
-    }
-    const Index at = r * width + c0;
-    Eigen::Map<Row> out(total + at, cols);
-    if (attractive || with_attractive) att = half_xi * (dc2 + dr * dr);
-    if (attractive) Eigen::Map<Row>(attractive + at, cols) = att;
-    if (with_attractive) {
-      out = att + rep;
-    } else {
-      out = rep;
-    }
-    if (repulsive) Eigen::Map<Row>(repulsive + at, cols) = rep;
-  }
+  RowAssembler(distance.cols(), goal, params, c0, c1)
+      .rows(distance, r0, r1, attractive, repulsive, total, with_attractive);
 }
 
 constexpr Index kGrainCells = 1 << 15;
@@ -158,6 +193,27 @@ FieldArray potential_field(FieldView distance, const Cell& goal, const FieldPara
   require_memory(distance.rows(), distance.cols(), 8.0, "potential_field");
   FieldArray out = dense_field(distance.rows(), distance.cols());
   potential_field_into(distance, goal, params, attractive, out);
+  return out;
+}
+
+DistanceAndField distance_and_potential(OccupancyView occupancy, const Cell& goal,
+                                        const FieldParams& params, bool attractive) {
+  params.validate();
+  require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
+  require_in_bounds(occupancy.rows(), occupancy.cols(), goal, "goal");
+  require_memory(occupancy.rows(), occupancy.cols(), kDistanceBytesPerCell + 8.0,
+                 "distance_and_potential");
+  DistanceAndField out;
+  out.distance = pooled_field(occupancy.rows(), occupancy.cols());
+  out.field = pooled_field(occupancy.rows(), occupancy.cols());
+  const RowAssembler assembler(occupancy.cols(), goal, params);
+  const FieldView distance(out.distance);
+  double* field = out.field.data();
+  // Why fused into the transform: each block of distances is turned into the field
+  // while it is still in cache, so the field costs no second read of the distance.
+  distance_transform_into(occupancy, out.distance, [&](Index r0, Index r1) {
+    assembler.rows(distance, r0, r1, nullptr, nullptr, field, attractive);
+  });
   return out;
 }
 

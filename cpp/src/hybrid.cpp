@@ -1,13 +1,19 @@
 #include "hapf/hybrid.hpp"
 
 #include "hapf/checked_potential.hpp"
-#include "hapf/distance_transform.hpp"
+#include "hapf/field_pool.hpp"
 #include "hapf/heuristics.hpp"
 #include "hapf/memory.hpp"
 
 #include <utility>
 
 namespace hapf {
+
+HybridResult::~HybridResult() {
+  // Moved-from results hold empty arrays, which the pool ignores.
+  recycle_field(distance);
+  recycle_field(potential_field);
+}
 
 HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell& goal,
                          const FieldParams& field_params, const AStarParams& astar_params,
@@ -22,9 +28,11 @@ HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell&
   require_memory(occupancy.rows(), occupancy.cols(), 8 + 8 + 4 + 13, "plan_hybrid");
   // Algorithm 2, lines 1-4: the distance transform and the one field the cost needs.
   // Why not compute_fields: its six arrays would triple the memory of a large map.
-  FieldArray distance = distance_transform(occupancy);
+  // Both from the field pool, the field fused into the transform's last pass.
   const bool total = potential == HybridPotential::TOTAL;
-  FieldArray field = potential_field(distance, goal, field_params, total);
+  DistanceAndField fields = distance_and_potential(occupancy, goal, field_params, total);
+  FieldArray& distance = fields.distance;
+  FieldArray& field = fields.field;
   // Lines 5-16: A* on the field, the distance transform reused for the metrics. The
   // field builder's own bound stands in for the O(N) check of the potential, and on the
   // total field the attractive part bounds the cost to go (heuristics.hpp).

@@ -19,6 +19,7 @@ add_executable(hapf_tests
   test_hybrid.cpp
   test_parallel.cpp
   test_memory.cpp
+  test_field_pool.cpp
   test_plan_status.cpp
   test_budget.cpp
   test_grid_graph.cpp

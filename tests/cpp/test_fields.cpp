@@ -1,5 +1,8 @@
 #include "hapf/fields.hpp"
 
+#include "hapf/distance_transform.hpp"
+#include "hapf/paper_maps.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -170,6 +173,77 @@ TEST(Fields, EveryDistanceScaleMatchesTheScalarFormulaExactly) {
       }
     }
   }
+}
+
+// Bit for bit or both NaN.
+bool same_bits(const FieldArray& a, const FieldArray& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
+  for (Index i = 0; i < a.size(); ++i) {
+    const double x = a.data()[i];
+    const double y = b.data()[i];
+    if (!(x == y || (std::isnan(x) && std::isnan(y)))) return false;
+  }
+  return true;
+}
+
+// The fused transform and field equal the two calls made one after the other, on both
+// paper maps, both presets, both potentials, an unbounded reach and a map with no
+// obstacle at all (every block beyond the reach).
+TEST(Fields, DistanceAndPotentialEqualTheTwoCallsBitForBit) {
+  FieldParams unbounded = FieldParams::paper_table2();
+  unbounded.influence_distance = kInf;
+  FieldParams offset = FieldParams::paper_table2();
+  offset.distance_offset = 0.5;
+  offset.distance_scale = 3.0;
+  for (int n : {1, 2}) {
+    const PaperMap m = paper_map(n);
+    const OccupancyArray occ = m.grid.occupancy();
+    for (const FieldParams& p :
+         {FieldParams::paper_table1(), FieldParams::paper_table2(), unbounded, offset}) {
+      for (bool attractive : {true, false}) {
+        const DistanceAndField fused = distance_and_potential(occ, m.goal, p, attractive);
+        const FieldArray d = distance_transform(occ);
+        EXPECT_TRUE(same_bits(fused.distance, d));
+        EXPECT_TRUE(same_bits(fused.field, potential_field(d, m.goal, p, attractive)))
+            << "map " << n << " attractive " << attractive;
+      }
+    }
+  }
+  const OccupancyArray empty = OccupancyArray::Zero(5, 70);
+  const DistanceAndField none = distance_and_potential(empty, {2, 3}, FieldParams::paper_table2());
+  EXPECT_TRUE(same_bits(none.field, potential_field(distance_transform(empty), {2, 3},
+                                                    FieldParams::paper_table2())));
+  EXPECT_THROW(distance_and_potential(empty, {5, 0}, FieldParams::paper_table2()),
+               std::out_of_range);
+}
+
+// The blocks beyond the reach are skipped only where every cell is beyond it: a row of
+// distances that crosses rho0 in the middle of a block, with NaN and negative values.
+TEST(Fields, BlocksBeyondTheReachKeepEveryCellsValue) {
+  FieldArray d(3, 100);
+  for (Index c = 0; c < 100; ++c) {
+    d(0, c) = static_cast<double>(c) * 0.5;       // crosses 20 at column 40
+    d(1, c) = 19.0 + static_cast<double>(c % 7);  // straddles 20 in every block
+    d(2, c) = c % 33 == 0 ? std::nan("") : (c == 64 ? -1.0 : 100.0);
+  }
+  const FieldParams p = FieldParams::paper_table2();
+  const FieldArray u = potential_field(d, {1, 50}, p, /*attractive=*/false);
+  // The row form's cases cell by cell (a NaN distance is no obstacle within reach: 0).
+  const auto expected = [&p](double distance) {
+    const double rho = p.rho(distance);
+    const double rho0 = p.influence_distance;
+    if (rho == 0.0) return kInf;
+    if (!(rho < rho0)) return 0.0;
+    const double excess = (rho0 - rho) / (rho * rho0);
+    return (0.5 * p.repulsive_gain * excess) * excess;
+  };
+  for (Index i = 0; i < d.size(); ++i) {
+    EXPECT_EQ(u.data()[i], expected(d.data()[i])) << "cell " << i;
+  }
+  EXPECT_EQ(u(2, 0), 0.0);
+  EXPECT_GT(u(2, 64), 0.0);
+  EXPECT_GT(u(0, 39), 0.0);
+  EXPECT_EQ(u(0, 40), 0.0);
 }
 
 TEST(Fields, SingleRowGridHasZeroRowGradient) {

@@ -132,7 +132,7 @@ class AStarPlanner {
 
  public:
   /// Cells up to which a destroyed planner's buffers (13 bytes a cell) are kept by its thread for the next planner of that size.
-  static constexpr Index kSpareCells = Index{8} << 20;
+  static constexpr Index kSpareCells = Index{16} << 20;
   AStarPlanner(const AStarPlanner&) = delete;             ///< Not copyable: it owns its buffers.
   AStarPlanner& operator=(const AStarPlanner&) = delete;  ///< Not copyable.
   /// Hands its buffers to its thread's spare (maps up to kSpareCells cells).

@@ -56,6 +56,16 @@ struct Fields {
   FieldParams params;       ///< The parameters the fields were built with.
 };
 
+/// The distance transform and one potential field built with it.
+struct DistanceAndField {
+  FieldArray distance;  ///< Euclidean distance to the nearest obstacle, in cells.
+  FieldArray field;     ///< potential_field(distance, goal, params, attractive), bit for bit.
+};
+
+/// The transform with the field fused into its last pass (buffers from the field pool); throws on bad parameters or a goal off the grid.
+DistanceAndField distance_and_potential(OccupancyView occupancy, const Cell& goal,
+                                        const FieldParams& params, bool attractive = true);
+
 /// U_rep for an obstacle distance d in cells.
 double repulsive_potential(double distance, const FieldParams& params);
 

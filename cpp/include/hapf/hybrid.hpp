@@ -26,6 +26,14 @@ struct EnumNames<HybridPotential> {
 
 /// The search of one hybrid plan (the A* result) and the two fields it needed.
 struct HybridResult : AStarResult {
+  /// Copyable and movable like any value; only the destructor is user-declared.
+  HybridResult() = default;
+  HybridResult(const HybridResult&) = default;
+  HybridResult(HybridResult&&) = default;
+  HybridResult& operator=(const HybridResult&) = default;
+  HybridResult& operator=(HybridResult&&) = default;
+  /// Hands the two fields' buffers to the field pool (field_pool.hpp) for the next plan.
+  ~HybridResult();
   FieldArray distance;         ///< The distance transform, in cells.
   FieldArray potential_field;  ///< The field that entered the cost.
   FieldParams field_params;    ///< The parameters of the field.

@@ -1,0 +1,100 @@
+#include "hapf/field_pool.hpp"
+
+#include "hapf/hybrid.hpp"
+#include "hapf/paper_maps.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace hapf {
+namespace {
+
+constexpr Index kCols = 1024;  // 8 KiB a row
+// Rows for a buffer of `mib` MiB.
+constexpr Index rows_for(Index mib) { return mib * 128; }
+
+TEST(FieldPool, AReleasedBufferIsGivenToTheNextCallOfItsSize) {
+  clear_field_pool();
+  FieldArray a = pooled_field(rows_for(8), kCols);
+  const double* data = a.data();
+  recycle_field(a);
+  EXPECT_EQ(a.size(), 0);  // the caller's array is left empty
+  EXPECT_EQ(field_pool_bytes(), std::size_t{8} << 20);
+  FieldArray other = pooled_field(rows_for(4), kCols);  // another size: a fresh buffer
+  EXPECT_NE(other.data(), data);
+  FieldArray again = pooled_field(kCols, rows_for(8));  // the same cells in another shape
+  EXPECT_EQ(again.data(), data);
+  EXPECT_EQ(again.rows(), kCols);
+  EXPECT_EQ(again.cols(), rows_for(8));
+  EXPECT_EQ(field_pool_bytes(), 0u);
+}
+
+TEST(FieldPool, SmallAndEmptyBuffersAreFreedNotKept) {
+  clear_field_pool();
+  FieldArray small = pooled_field(10, 10);
+  recycle_field(small);
+  FieldArray empty;
+  recycle_field(empty);
+  EXPECT_EQ(small.size(), 0);
+  EXPECT_EQ(field_pool_bytes(), 0u);
+}
+
+TEST(FieldPool, TheOldestBuffersMakeRoomWithinTheLimit) {
+  clear_field_pool();
+  // Three buffers of 100 MiB: the limit (256 MiB) keeps the last two.
+  FieldArray a = pooled_field(rows_for(100), kCols);
+  FieldArray b = pooled_field(rows_for(100), kCols);
+  FieldArray c = pooled_field(rows_for(100), kCols);
+  const double* pb = b.data();
+  const double* pc = c.data();
+  recycle_field(a);
+  recycle_field(b);
+  recycle_field(c);
+  EXPECT_EQ(field_pool_bytes(), std::size_t{200} << 20);
+  FieldArray x = pooled_field(rows_for(100), kCols);
+  FieldArray y = pooled_field(rows_for(100), kCols);
+  // The newest first.
+  EXPECT_EQ(x.data(), pc);
+  EXPECT_EQ(y.data(), pb);
+  EXPECT_EQ(field_pool_bytes(), 0u);
+  FieldArray huge = pooled_field(rows_for(300), kCols);  // over the limit: never kept
+  recycle_field(huge);
+  EXPECT_EQ(field_pool_bytes(), 0u);
+}
+
+// A plan's result hands its two fields back when it dies, and the next plan of that
+// size runs on them with the same answer.
+TEST(FieldPool, HybridResultsRecycleTheirFields) {
+  clear_field_pool();
+  OccupancyArray occ = OccupancyArray::Zero(600, 900);  // 4.3 MB a field
+  add_rectangle(occ, 100, 500, 400, 420);
+  const Cell start{300, 100};
+  const Cell goal{300, 800};
+  const double* distance = nullptr;
+  const double* field = nullptr;
+  HybridResult first_copy;
+  {
+    HybridResult first = plan_hybrid(occ, start, goal);
+    ASSERT_EQ(first.status, PlanStatus::REACHED);
+    distance = first.distance.data();
+    field = first.potential_field.data();
+    first_copy = first;  // a copy owns buffers of its own
+  }
+  EXPECT_EQ(field_pool_bytes(), 2 * std::size_t{600 * 900 * 8});
+  const HybridResult second = plan_hybrid(occ, start, goal);
+  EXPECT_EQ(field_pool_bytes(), 0u);
+  const bool reused = (second.distance.data() == distance || second.distance.data() == field) &&
+                      (second.potential_field.data() == distance ||
+                       second.potential_field.data() == field);
+  EXPECT_TRUE(reused);
+  EXPECT_EQ(second.cost, first_copy.cost);
+  EXPECT_TRUE(second.path == first_copy.path);
+  EXPECT_EQ(std::memcmp(second.distance.data(), first_copy.distance.data(),
+                        sizeof(double) * occ.size()), 0);
+  EXPECT_EQ(std::memcmp(second.potential_field.data(), first_copy.potential_field.data(),
+                        sizeof(double) * occ.size()), 0);
+}
+
+}  // namespace
+}  // namespace hapf
