@@ -51,12 +51,13 @@ test-python: $(STAMP)
 
 # Side by side with the peers (installed for the benchmark only, from the bench extra).
 bench: $(STAMP)
-	$(BIN)/python -m pip install -q --no-build-isolation '.[bench]'
+	$(BIN)/python -m pip install -q --no-build-isolation '.[bench,web]'
 	$(BIN)/python benchmarks/bench_peers.py
 	$(BIN)/python benchmarks/bench_dynamic.py
 	$(BIN)/python benchmarks/bench_sim.py
 	$(BIN)/python benchmarks/bench_threads.py
 	$(BIN)/python benchmarks/bench_passes.py
+	$(BIN)/python benchmarks/bench_web.py
 
 # The C++ core alone on Google Benchmark.
 bench-cpp: $(STAMP)

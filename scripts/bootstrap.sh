@@ -9,7 +9,9 @@ PYTHON=${PYTHON:-python3}
 
 need=()
 # clang and its runtime are for the libFuzzer targets; gcc's ASan/UBSan come with g++.
-for pkg in g++ make libeigen3-dev libgtest-dev libbenchmark-dev clang libclang-rt-14-dev; do
+# chromium and its driver are for the playground's real-browser test (selenium).
+for pkg in g++ make libeigen3-dev libgtest-dev libbenchmark-dev clang libclang-rt-14-dev \
+           chromium chromium-driver; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || need+=("$pkg")
 done
 # Debian ships venv/ensurepip and the C headers apart from the interpreter.

@@ -1,4 +1,4 @@
-"""The ``hapf`` command line: reproduce, plan, fields, scenarios, sweep, study, simulate."""
+"""The ``hapf`` command line: reproduce, plan, fields, scenarios, sweep, study, simulate, serve."""
 
 from __future__ import annotations
 
@@ -22,6 +22,8 @@ EXAMPLES = {
     "study": "example: hapf study --out study --pairs 5",
     "simulate": "example: hapf simulate maps/scenarios/map1_walkers.yaml --method hybrid+apf "
                 "--out sim",
+    "serve": "example: hapf serve --open\n"
+             "         hapf serve --host 0.0.0.0 --allow-remote --port 8080",
     "sweep": "example: hapf sweep --maps map1 map2 --methods apf hybrid "
              "--param potential_weight=0,0.5,1 --out sweep.csv\n"
              "         hapf sweep --maps map1 --engine dask --scheduler tcp://127.0.0.1:8786",
@@ -311,6 +313,18 @@ def _simulate(args: argparse.Namespace) -> int:
     return 0 if episode.status == "REACHED" else 1
 
 
+def _serve(args: argparse.Namespace) -> int:
+    try:
+        import starlette  # noqa: F401
+        import uvicorn  # noqa: F401
+    except ModuleNotFoundError as error:
+        raise UserError(f"{error.name} is not installed (pip install 'hapf[web]')") from None
+    from hapf import web
+
+    web.serve(args.host, args.port, open_browser=args.open, allow_remote=args.allow_remote)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser for ``hapf`` and its subcommands."""
     from hapf import builtin_maps, planners, sweeps
@@ -447,6 +461,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, default=Path("sim"), help="output folder")
     p.add_argument("--no-animation", action="store_true", help="skip the animations")
     p.set_defaults(run=_simulate)
+
+    p = sub.add_parser("serve", help="the playground in the browser: draw a map, plan, compare, "
+                       "simulate", epilog=EXAMPLES["serve"], formatter_class=fmt,
+                       description="Start the local web app (needs pip install 'hapf[web]'): the "
+                                   "page at / and the JSON API under /api (see the README).")
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to bind (default 127.0.0.1, this machine only)")
+    p.add_argument("--port", type=int, default=8765, help="port (default 8765)")
+    p.add_argument("--open", action="store_true", help="open the page in a browser")
+    p.add_argument("--allow-remote", action="store_true",
+                   help="allow a host other than loopback (prints a warning)")
+    p.set_defaults(run=_serve)
     return parser
 
 
