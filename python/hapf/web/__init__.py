@@ -8,6 +8,10 @@ from __future__ import annotations
 
 import ipaddress
 import sys
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from starlette.applications import Starlette
 
 LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
 
@@ -22,7 +26,7 @@ def is_local(host: str) -> bool:
         return False
 
 
-def create_app():  # type: ignore[no-untyped-def]
+def create_app() -> Starlette:
     """The Starlette application (imported lazily: the web extra is optional)."""
     from hapf.web.app import create_app as make
 
