@@ -13,8 +13,8 @@ round times, one after the other:
   the search (a fresh ``AStarPlanner`` with ``compute_metrics=False`` planning with the
   attractive bound, as plan_hybrid does) and the path's metrics (``path_metrics``).
 
-plan_hybrid fuses the field into the transform's last pass, so it can cost less than the
-sum of its parts. Each figure is the median over the rounds of its time divided by that
+plan_hybrid builds no field (its search computes U where it reads it, and the result
+builds the field when first asked), so it costs less than the sum of its parts. Each figure is the median over the rounds of its time divided by that
 round's pass. Writes benchmarks/results/passes.md and passes.json.
 """
 
@@ -100,7 +100,7 @@ def markdown(rows: list[dict[str, Any]]) -> str:
             f"{r['potential_field_passes']:.2f} | {r['search_passes']:.2f} | "
             f"{r['path_metrics_passes']:.3f} |")
     lines += ["", "EDT, field, search and path are the parts called one by one, in passes; "
-              "plan_hybrid fuses the field into the EDT's last pass."]
+              "plan_hybrid computes U where its search reads it and builds no field."]
     return "\n".join(lines) + "\n"
 
 

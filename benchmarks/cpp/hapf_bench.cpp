@@ -11,7 +11,6 @@
 #include "hapf/distance_transform.hpp"
 #include "hapf/dynamic_fields.hpp"
 #include "hapf/dynamic_map.hpp"
-#include "hapf/field_pool.hpp"
 #include "hapf/fields.hpp"
 #include "hapf/hybrid.hpp"
 #include "hapf/paper_maps.hpp"
@@ -89,19 +88,6 @@ void BM_FieldAssembly(benchmark::State& state) {
   for (auto _ : state) {
     FieldArray u = potential_field(d, p.goal, p.table2);
     benchmark::DoNotOptimize(u.data());
-  }
-  cells_counter(state, p.occupancy.size());
-}
-
-// The transform with the field fused into its last pass, as plan_hybrid builds them,
-// the buffers handed back to the field pool after each iteration as a result's are.
-void BM_DistanceAndField(benchmark::State& state) {
-  const Problem& p = paper_problem(static_cast<int>(state.range(0)));
-  for (auto _ : state) {
-    DistanceAndField f = distance_and_potential(p.occupancy, p.goal, p.table2);
-    benchmark::DoNotOptimize(f.field.data());
-    recycle_field(f.distance);
-    recycle_field(f.field);
   }
   cells_counter(state, p.occupancy.size());
 }
@@ -411,7 +397,6 @@ const int kRegistered = [] {
 
 BENCHMARK(BM_DistanceTransform)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FieldAssembly)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DistanceAndField)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MemoryPass)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ComputeFields)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Apf)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);

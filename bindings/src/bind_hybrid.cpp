@@ -15,8 +15,17 @@ void bind_hybrid(py::module_& m) {
           "distance", [](py::object self) { return field_view(self.cast<const HybridResult&>().distance, self); },
           "The distance transform (read-only float64 view), in cells.")
       .def_property_readonly(
-          "potential_field", [](py::object self) { return field_view(self.cast<const HybridResult&>().potential_field, self); },
-          "The field that entered the cost (read-only float64 view).")
+          "potential_field",
+          [](py::object self) {
+            const HybridResult& r = self.cast<const HybridResult&>();
+            const FieldArray* field = nullptr;
+            {
+              py::gil_scoped_release release;  // built on first access: a pass over the grid
+              field = &r.potential_field();
+            }
+            return field_view(*field, self);
+          },
+          "The field that entered the cost (read-only float64 view), built on first access.")
       .def_property_readonly("field_params", [](const HybridResult& r) { return r.field_params; },
                              "The FieldParams of the field (a copy).")
       .def_property_readonly("goal", [](const HybridResult& r) { return to_tuple(r.goal); },

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hapf {
 namespace {
@@ -30,6 +31,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 AStarPlanner::AStarPlanner(CheckedPotential potential, const AStarParams& params,
                            std::optional<FieldMap> distance)
     : AStarPlanner(potential.occupancy(), potential.view(), params, distance) {}
+
+AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap distance,
+                           const CellPotential& potential, const AStarParams& params)
+    : AStarPlanner(occupancy, distance, params, distance) {
+  computed_ = potential;
+}
 
 AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const AStarParams& params,
                            std::optional<FieldMap> distance)
@@ -105,12 +112,22 @@ FieldView AStarPlanner::distance() {
   return distance_owned_;
 }
 
-template <CostModel Model, typename OpenListType>
+template <CostModel Model, typename OpenListType, bool Computed>
 AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start_id, Index goal_id,
                                              const BoundHeuristic& h, std::uint32_t open_mark) {
   const std::uint32_t closed_mark = open_mark + 1;
   const double lambda = params_.potential_weight;
+  // U at a cell: read from the field, or computed from the distance there (the same value).
   const double* pot = potential_.data();
+  const CellPotential* computed = Computed ? &*computed_ : nullptr;
+  const auto u_at = [pot, computed](Index id, Index row, Index col) {
+    if constexpr (Computed) {
+      return (*computed)(pot[id], row, col);  // pot views the distance
+    } else {
+      (void)computed, (void)row, (void)col;
+      return pot[id];
+    }
+  };
   // The state in locals: stores through them cannot change them, so the compiler keeps
   // them in registers instead of reloading the members after every store.
   double* g_at = g_.get();
@@ -123,7 +140,8 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
     open.push(open_entry(f, g, static_cast<std::uint32_t>(cell)));
   };
   // The start's potential is read by the trapezoid model; the others' as they are reached.
-  if (!(pot[start_id] >= 0.0 && pot[start_id] < kInf)) throw_bad_potential(pot[start_id], start_id, cols);
+  const double u_start = u_at(start_id, start_id / cols, start_id % cols);
+  if (!(u_start >= 0.0 && u_start < kInf)) throw_bad_potential(u_start, start_id, cols);
   g_at[start_id] = 0.0;
   stamp_at[start_id] = open_mark;
   push(h(start_id / cols, start_id % cols), 0.0, start_id);
@@ -152,12 +170,12 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
     // several times cheaper than a 64-bit one.
     const Index r = cur32 / static_cast<std::uint32_t>(cols);
     const Index c = cur - r * cols;
-    const double u_here = pot[cur];
+    const double u_here = u_at(cur, r, c);
     const double g_here = g_at[cur];
     graph.for_each_successor(cur, r, c, [&](int k, Index next, Index nr, Index nc) {
       const std::uint32_t mark = stamp_at[next];
       if (mark == closed_mark) return;
-      const double u_next = pot[next];
+      const double u_next = u_at(next, nr, nc);
       if (!(u_next >= 0.0 && u_next < kInf)) throw_bad_potential(u_next, next, cols);
       const double tentative = g_here + edge_cost<Model>(kMoves[k].length, lambda, u_here, u_next);
       if (mark != open_mark || tentative < g_at[next]) {
@@ -204,8 +222,14 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
   // heuristic, not of a weighted one.
   const SearchEnd end = with_cost_model(params_.cost_model, [&](auto model_tag) {
     constexpr CostModel kModel = decltype(model_tag)::value;
-    if (h.consistent()) return search<kModel, RadixHeap>(graph, start_id, goal_id, h, open_mark);
-    return search<kModel, FourAryHeap>(graph, start_id, goal_id, h, open_mark);
+    if (computed_) {
+      if (h.consistent()) {
+        return search<kModel, RadixHeap, true>(graph, start_id, goal_id, h, open_mark);
+      }
+      return search<kModel, FourAryHeap, true>(graph, start_id, goal_id, h, open_mark);
+    }
+    if (h.consistent()) return search<kModel, RadixHeap, false>(graph, start_id, goal_id, h, open_mark);
+    return search<kModel, FourAryHeap, false>(graph, start_id, goal_id, h, open_mark);
   });
   result.expansions = end.expansions;
 
@@ -246,7 +270,16 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
 }
 
 PathMetrics AStarPlanner::metrics_of(const CellPath& path) {
-  return path_metrics(path.cast<double>(), distance(), potential_);
+  const PathArray points = path.cast<double>();
+  if (!computed_) return path_metrics(points, distance(), potential_);
+  if (path.rows() == 0) return PathMetrics{};
+  // The potential at each point's cell, computed as the search read it.
+  const FieldView d = distance();
+  std::vector<double> potential(static_cast<size_t>(path.rows()));
+  for (Index i = 0; i < path.rows(); ++i) {
+    potential[static_cast<size_t>(i)] = (*computed_)(d(path(i, 0), path(i, 1)), path(i, 0), path(i, 1));
+  }
+  return path_metrics(points, path_samples(points, d), potential, path_collision_free(points, d));
 }
 
 AStarResult plan_astar(OccupancyView occupancy, FieldView potential, const Cell& start,

@@ -152,14 +152,9 @@ Scratch& thread_scratch() {
 }
 
 // The transform's rows [row0, row1) into out's rows 0.. (all rows by default).
-// Rows handed to rows_done at a time. Why 4: a block of 4 rows of the benchmarks'
-// widest map (4800 doubles each) is 150 KB, still in L2 when the fused pass reads it,
-// while one call per row would spend the fused pass's set-up on every row.
-constexpr Index kRowsDoneBlock = 4;
-
 template <typename T>
 void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, Index row0 = 0,
-               Index row1 = -1, const RowsDone* rows_done = nullptr) {
+               Index row1 = -1) {
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
   if (row1 < 0) row1 = rows;
@@ -171,14 +166,8 @@ void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, Index row0 
   parallel_for(row1 - row0, std::max<Index>(1, (1 << 15) / cols), [&](Index r0, Index r1) {
     RowEnvelope envelope(cols);
     // A row of a row-major array is contiguous, whatever the outer stride.
-    Index block = r0;  // the first row of out not yet handed to rows_done
     for (Index r = row0 + r0; r < row0 + r1; ++r) {
       envelope.transform(g + r * cols, &out(r - row0, 0), cols);
-      const Index done = r - row0 + 1;
-      if (rows_done && (done - block == kRowsDoneBlock || done == r1)) {
-        (*rows_done)(block, done);
-        block = done;
-      }
     }
   });
 }
@@ -195,21 +184,6 @@ void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out
     transform<std::int16_t>(occupancy, out);
   } else {
     transform<std::int32_t>(occupancy, out);
-  }
-}
-
-void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out,
-                             const RowsDone& rows_done) {
-  require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
-  if (out.rows() != occupancy.rows() || out.cols() != occupancy.cols()) {
-    throw std::invalid_argument("distance_transform: output shape differs from occupancy shape");
-  }
-  require_memory(occupancy.rows(), occupancy.cols(), 4.0, "distance_transform (scratch)");
-  const RowsDone* hook = rows_done ? &rows_done : nullptr;
-  if (occupancy.rows() < kInt16Rows) {
-    transform<std::int16_t>(occupancy, out, 0, -1, hook);
-  } else {
-    transform<std::int32_t>(occupancy, out, 0, -1, hook);
   }
 }
 

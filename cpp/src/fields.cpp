@@ -1,7 +1,6 @@
 #include "hapf/fields.hpp"
 
 #include "hapf/distance_transform.hpp"
-#include "hapf/field_pool.hpp"
 #include "hapf/memory.hpp"
 #include "hapf/parallel.hpp"
 
@@ -43,6 +42,32 @@ FieldParams FieldParams::paper_table2() {
   return p;
 }
 
+namespace {
+
+// True when s = 2^k and 1 / s is a normal number: then d / s and d * (1 / s) round the
+// same exact value, so the multiplication (a few cycles) replaces the division (~20).
+bool is_power_of_two_scale(double s) {
+  int exponent = 0;
+  return std::frexp(s, &exponent) == 0.5 && std::isnormal(1.0 / s);
+}
+
+}  // namespace
+
+CellPotential::CellPotential(const Cell& goal, const FieldParams& params, bool attractive)
+    : params_(params),
+      goal_(goal),
+      attractive_(attractive),
+      power_of_two_(is_power_of_two_scale(params.distance_scale)),
+      unbounded_(std::isinf(params.influence_distance)),
+      scale_(params.distance_scale),
+      inverse_scale_(1.0 / params.distance_scale),
+      offset_(params.distance_offset),
+      rho0_(params.influence_distance),
+      half_xi_(0.5 * params.attractive_gain),
+      half_eta_(0.5 * params.repulsive_gain) {
+  params.validate();
+}
+
 double repulsive_potential(double distance, const FieldParams& params) {
   const double rho = params.rho(distance);
   const double rho0 = params.influence_distance;
@@ -75,6 +100,8 @@ class RowAssembler {
                Index c1 = -1)
       : params_(params), goal_(goal), width_(width), c0_(c0), cols_((c1 < 0 ? width : c1) - c0),
         dc2_(cols_) {
+    scale_is_power_of_two_ = is_power_of_two_scale(params_.distance_scale);
+    inverse_scale_ = 1.0 / params_.distance_scale;
     for (Index c = 0; c < cols_; ++c) {
       const double dc = static_cast<double>(c0_ + c - goal_.col);
       dc2_(c) = dc * dc;
@@ -92,7 +119,12 @@ class RowAssembler {
     for (Index r = r0; r < r1; ++r) {
       const double dr = static_cast<double>(r - goal_.row);
       const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride() + c0_, cols_);
-      rho = d / params_.distance_scale + params_.distance_offset;
+      // d / s is d * (1 / s) exactly when s is a power of two (is_power_of_two_scale).
+      if (scale_is_power_of_two_) {
+        rho = d * inverse_scale_ + params_.distance_offset;
+      } else {
+        rho = d / params_.distance_scale + params_.distance_offset;
+      }
       // The same cases and arithmetic as repulsive_potential, a row at a time.
       if (half_eta == 0.0) {
         rep = (rho == 0.0).select(kInf, Row::Zero(cols_));
@@ -137,6 +169,8 @@ class RowAssembler {
   Cell goal_;
   Index width_, c0_, cols_;
   Row dc2_;
+  bool scale_is_power_of_two_ = false;
+  double inverse_scale_ = 1.0;
 };
 
 void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& params, Index r0,
@@ -193,27 +227,6 @@ FieldArray potential_field(FieldView distance, const Cell& goal, const FieldPara
   require_memory(distance.rows(), distance.cols(), 8.0, "potential_field");
   FieldArray out = dense_field(distance.rows(), distance.cols());
   potential_field_into(distance, goal, params, attractive, out);
-  return out;
-}
-
-DistanceAndField distance_and_potential(OccupancyView occupancy, const Cell& goal,
-                                        const FieldParams& params, bool attractive) {
-  params.validate();
-  require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
-  require_in_bounds(occupancy.rows(), occupancy.cols(), goal, "goal");
-  require_memory(occupancy.rows(), occupancy.cols(), kDistanceBytesPerCell + 8.0,
-                 "distance_and_potential");
-  DistanceAndField out;
-  out.distance = pooled_field(occupancy.rows(), occupancy.cols());
-  out.field = pooled_field(occupancy.rows(), occupancy.cols());
-  const RowAssembler assembler(occupancy.cols(), goal, params);
-  const FieldView distance(out.distance);
-  double* field = out.field.data();
-  // Why fused into the transform: each block of distances is turned into the field
-  // while it is still in cache, so the field costs no second read of the distance.
-  distance_transform_into(occupancy, out.distance, [&](Index r0, Index r1) {
-    assembler.rows(distance, r0, r1, nullptr, nullptr, field, attractive);
-  });
   return out;
 }
 

@@ -1,6 +1,6 @@
 #include "hapf/hybrid.hpp"
 
-#include "hapf/checked_potential.hpp"
+#include "hapf/distance_transform.hpp"
 #include "hapf/field_pool.hpp"
 #include "hapf/heuristics.hpp"
 #include "hapf/memory.hpp"
@@ -12,7 +12,20 @@ namespace hapf {
 HybridResult::~HybridResult() {
   // Moved-from results hold empty arrays, which the pool ignores.
   recycle_field(distance);
-  recycle_field(potential_field);
+  if (field_ && field_.use_count() == 1) recycle_field(field_->field);
+}
+
+const FieldArray& HybridResult::potential_field() const {
+  static const FieldArray kNone;
+  if (!field_) return kNone;  // a moved-from result
+  std::call_once(field_->once, [this] {
+    if (distance.size() == 0) return;
+    require_memory(distance.rows(), distance.cols(), 8.0, "HybridResult.potential_field");
+    FieldArray field = pooled_field(distance.rows(), distance.cols());
+    potential_field_into(distance, goal, field_params, potential == HybridPotential::TOTAL, field);
+    field_->field = std::move(field);
+  });
+  return field_->field;
 }
 
 HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell& goal,
@@ -24,29 +37,25 @@ HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell&
   require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
   require_in_bounds(occupancy.rows(), occupancy.cols(), start, "start");
   require_in_bounds(occupancy.rows(), occupancy.cols(), goal, "goal");
-  // Distance, field, EDT scratch and the A* state (astar.hpp), at most.
+  // Distance, EDT scratch, the A* state (astar.hpp) and the field if it is asked for.
   require_memory(occupancy.rows(), occupancy.cols(), 8 + 8 + 4 + 13, "plan_hybrid");
-  // Algorithm 2, lines 1-4: the distance transform and the one field the cost needs.
-  // Why not compute_fields: its six arrays would triple the memory of a large map.
-  // Both from the field pool, the field fused into the transform's last pass.
+  // Algorithm 2, lines 1-4: the distance transform (into a buffer from the pool). The
+  // field is not built: the search computes U where it reads it, from the distance, with
+  // the field's own arithmetic (CellPotential), so the costs are the field's bit for bit.
+  FieldArray distance = pooled_field(occupancy.rows(), occupancy.cols());
+  distance_transform_into(occupancy, distance);
   const bool total = potential == HybridPotential::TOTAL;
-  DistanceAndField fields = distance_and_potential(occupancy, goal, field_params, total);
-  FieldArray& distance = fields.distance;
-  FieldArray& field = fields.field;
-  // Lines 5-16: A* on the field, the distance transform reused for the metrics. The
-  // field builder's own bound stands in for the O(N) check of the potential, and on the
+  // Lines 5-16: A* on the field, the distance transform reused for the metrics. On the
   // total field the attractive part bounds the cost to go (heuristics.hpp).
   OccupancyArray occ_storage;
   const OccupancyMap occ = packed_view(occupancy, occ_storage);
-  const FieldMap u(field.data(), field.rows(), field.cols());
-  AStarPlanner planner(CheckedPotential::built_field(occ, u, field_params), astar_params,
-                       FieldMap(distance.data(), distance.rows(), distance.cols()));
+  AStarPlanner planner(occ, FieldMap(distance.data(), distance.rows(), distance.cols()),
+                       CellPotential(goal, field_params, total), astar_params);
   const Heuristic heuristic = total ? Heuristic::attractive_bound(field_params.attractive_gain)
                                     : Heuristic::grid_distance();
   HybridResult result;
   static_cast<AStarResult&>(result) = planner.plan(start, goal, heuristic);
   result.distance = std::move(distance);
-  result.potential_field = std::move(field);
   result.field_params = field_params;
   result.goal = goal;
   result.potential = potential;

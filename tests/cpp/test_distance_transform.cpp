@@ -2,12 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
-#include <vector>
 
 namespace hapf {
 namespace {
@@ -170,38 +168,6 @@ TEST(DistanceTransform, SomeRowsOnlyEqualThoseOfTheWholeTransform) {
   EXPECT_TRUE((rows == all.middleRows(3, 4)).all());
   EXPECT_THROW(distance_transform_rows_into(occ, 3, 10, rows), std::out_of_range);
   EXPECT_THROW(distance_transform_rows_into(occ, 2, 7, rows), std::invalid_argument);
-}
-
-// rows_done sees every row exactly once, in blocks of a few rows, each already final:
-// the hook reads the rows it is given and finds the whole transform's values.
-TEST(DistanceTransform, RowsDoneSeesEveryFinishedRowOnce) {
-  std::mt19937 rng(7);
-  OccupancyArray occ(301, 173);  // rows split unevenly across threads and blocks
-  for (Index i = 0; i < occ.size(); ++i) occ.data()[i] = (rng() % 50) == 0;
-  const FieldArray want = distance_transform(occ);
-  FieldArray out = FieldArray::Constant(occ.rows(), occ.cols(), -1.0);
-  std::vector<std::atomic<int>> seen(occ.rows());
-  std::atomic<bool> final_rows{true};
-  std::atomic<Index> largest{0};
-  distance_transform_into(occ, out, [&](Index r0, Index r1) {
-    if (!(0 <= r0 && r0 < r1 && r1 <= occ.rows())) {
-      final_rows = false;
-      return;
-    }
-    Index big = largest.load();
-    while (r1 - r0 > big && !largest.compare_exchange_weak(big, r1 - r0)) {
-    }
-    for (Index r = r0; r < r1; ++r) {
-      ++seen[r];
-      if (!(out.row(r) == want.row(r)).all()) final_rows = false;
-    }
-  });
-  EXPECT_TRUE(final_rows);
-  EXPECT_LE(largest.load(), 4);
-  for (Index r = 0; r < occ.rows(); ++r) EXPECT_EQ(seen[r].load(), 1) << "row " << r;
-  EXPECT_TRUE((out == want).all());
-  FieldArray wrong(3, 4);
-  EXPECT_THROW(distance_transform_into(occ, wrong, [](Index, Index) {}), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 #include "hapf/field_pool.hpp"
 
+#include "hapf/distance_transform.hpp"
 #include "hapf/hybrid.hpp"
 #include "hapf/paper_maps.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <utility>
 
 namespace hapf {
 namespace {
@@ -63,37 +65,45 @@ TEST(FieldPool, TheOldestBuffersMakeRoomWithinTheLimit) {
   EXPECT_EQ(field_pool_bytes(), 0u);
 }
 
-// A plan's result hands its two fields back when it dies, and the next plan of that
-// size runs on them with the same answer.
+// A plan's result hands its fields back when it dies, and the next plan of that size
+// runs on them with the same answer. Its field is built on first access only, and a
+// copy shares it.
 TEST(FieldPool, HybridResultsRecycleTheirFields) {
   clear_field_pool();
   OccupancyArray occ = OccupancyArray::Zero(600, 900);  // 4.3 MB a field
   add_rectangle(occ, 100, 500, 400, 420);
   const Cell start{300, 100};
   const Cell goal{300, 800};
+  const std::size_t bytes = std::size_t{600 * 900 * 8};
   const double* distance = nullptr;
   const double* field = nullptr;
-  HybridResult first_copy;
   {
     HybridResult first = plan_hybrid(occ, start, goal);
     ASSERT_EQ(first.status, PlanStatus::REACHED);
     distance = first.distance.data();
-    field = first.potential_field.data();
-    first_copy = first;  // a copy owns buffers of its own
+    field = first.potential_field().data();
+    EXPECT_EQ(first.potential_field().data(), field);  // built once, then kept
+    const HybridResult copy = first;                  // shares the field
+    EXPECT_EQ(copy.potential_field().data(), field);
   }
-  EXPECT_EQ(field_pool_bytes(), 2 * std::size_t{600 * 900 * 8});
+  // Both distances (the copy's is its own) and the shared field, handed back by the last owner.
+  EXPECT_EQ(field_pool_bytes(), 3 * bytes);
   const HybridResult second = plan_hybrid(occ, start, goal);
-  EXPECT_EQ(field_pool_bytes(), 0u);
-  const bool reused = (second.distance.data() == distance || second.distance.data() == field) &&
-                      (second.potential_field.data() == distance ||
-                       second.potential_field.data() == field);
-  EXPECT_TRUE(reused);
-  EXPECT_EQ(second.cost, first_copy.cost);
-  EXPECT_TRUE(second.path == first_copy.path);
-  EXPECT_EQ(std::memcmp(second.distance.data(), first_copy.distance.data(),
-                        sizeof(double) * occ.size()), 0);
-  EXPECT_EQ(std::memcmp(second.potential_field.data(), first_copy.potential_field.data(),
-                        sizeof(double) * occ.size()), 0);
+  EXPECT_EQ(field_pool_bytes(), 2 * bytes);  // a distance reused; the field not yet built
+  EXPECT_TRUE(second.distance.data() == distance || second.distance.data() == field);
+  const FieldArray& u = second.potential_field();
+  EXPECT_EQ(field_pool_bytes(), bytes);
+  EXPECT_TRUE(u.data() == distance || u.data() == field);
+  // The lazily built field is potential_field() of the distance, bit for bit.
+  const FieldArray want = potential_field(second.distance, goal, FieldParams::paper_table2());
+  EXPECT_EQ(std::memcmp(u.data(), want.data(), sizeof(double) * occ.size()), 0);
+  const FieldArray d = distance_transform(occ);
+  EXPECT_EQ(std::memcmp(second.distance.data(), d.data(), sizeof(double) * occ.size()), 0);
+  // A moved-from result has no field, and says so with an empty array.
+  HybridResult third = plan_hybrid(occ, start, goal);
+  const HybridResult taken = std::move(third);
+  EXPECT_EQ(taken.cost, second.cost);
+  EXPECT_EQ(third.potential_field().size(), 0);  // NOLINT(bugprone-use-after-move)
 }
 
 }  // namespace

@@ -1,8 +1,5 @@
 #include "hapf/fields.hpp"
 
-#include "hapf/distance_transform.hpp"
-#include "hapf/paper_maps.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -175,48 +172,6 @@ TEST(Fields, EveryDistanceScaleMatchesTheScalarFormulaExactly) {
   }
 }
 
-// Bit for bit or both NaN.
-bool same_bits(const FieldArray& a, const FieldArray& b) {
-  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
-  for (Index i = 0; i < a.size(); ++i) {
-    const double x = a.data()[i];
-    const double y = b.data()[i];
-    if (!(x == y || (std::isnan(x) && std::isnan(y)))) return false;
-  }
-  return true;
-}
-
-// The fused transform and field equal the two calls made one after the other, on both
-// paper maps, both presets, both potentials, an unbounded reach and a map with no
-// obstacle at all (every block beyond the reach).
-TEST(Fields, DistanceAndPotentialEqualTheTwoCallsBitForBit) {
-  FieldParams unbounded = FieldParams::paper_table2();
-  unbounded.influence_distance = kInf;
-  FieldParams offset = FieldParams::paper_table2();
-  offset.distance_offset = 0.5;
-  offset.distance_scale = 3.0;
-  for (int n : {1, 2}) {
-    const PaperMap m = paper_map(n);
-    const OccupancyArray occ = m.grid.occupancy();
-    for (const FieldParams& p :
-         {FieldParams::paper_table1(), FieldParams::paper_table2(), unbounded, offset}) {
-      for (bool attractive : {true, false}) {
-        const DistanceAndField fused = distance_and_potential(occ, m.goal, p, attractive);
-        const FieldArray d = distance_transform(occ);
-        EXPECT_TRUE(same_bits(fused.distance, d));
-        EXPECT_TRUE(same_bits(fused.field, potential_field(d, m.goal, p, attractive)))
-            << "map " << n << " attractive " << attractive;
-      }
-    }
-  }
-  const OccupancyArray empty = OccupancyArray::Zero(5, 70);
-  const DistanceAndField none = distance_and_potential(empty, {2, 3}, FieldParams::paper_table2());
-  EXPECT_TRUE(same_bits(none.field, potential_field(distance_transform(empty), {2, 3},
-                                                    FieldParams::paper_table2())));
-  EXPECT_THROW(distance_and_potential(empty, {5, 0}, FieldParams::paper_table2()),
-               std::out_of_range);
-}
-
 // The blocks beyond the reach are skipped only where every cell is beyond it: a row of
 // distances that crosses rho0 in the middle of a block, with NaN and negative values.
 TEST(Fields, BlocksBeyondTheReachKeepEveryCellsValue) {
@@ -244,6 +199,50 @@ TEST(Fields, BlocksBeyondTheReachKeepEveryCellsValue) {
   EXPECT_GT(u(2, 64), 0.0);
   EXPECT_GT(u(0, 39), 0.0);
   EXPECT_EQ(u(0, 40), 0.0);
+}
+
+// CellPotential, which the hybrid's search evaluates where it reads U, equals the field
+// cell for cell: every distance scale (powers of two multiply, others divide), offsets,
+// an unbounded reach, no repulsion, both potentials, and infinite, zero, negative and
+// NaN distances.
+TEST(Fields, CellPotentialEqualsTheFieldBitForBit) {
+  FieldArray d(5, 70);
+  for (Index i = 0; i < d.size(); ++i) d.data()[i] = std::sqrt(static_cast<double>(i % 97)) * 1.37;
+  d(0, 0) = kInf;
+  d(1, 5) = std::nan("");
+  d(2, 9) = -3.0;
+  d(3, 3) = 0.0;
+  for (double scale : {1.0, 2.0, 8.0, 0.5, 0x1p-1000, 0x1p-1060, 0x1p1023, 3.0, 0.1, 100.0}) {
+    for (double offset : {0.0, 0.25, 1.0}) {
+      for (double rho0 : {20.0, 2.0, kInf}) {
+        for (double eta : {1000.0, 0.0}) {
+          FieldParams p;
+          p.distance_scale = scale;
+          p.distance_offset = offset;
+          p.influence_distance = rho0;
+          p.repulsive_gain = eta;
+          p.attractive_gain = 0.0025;
+          for (bool attractive : {true, false}) {
+            const FieldArray u = potential_field(d, {2, 7}, p, attractive);
+            const CellPotential at({2, 7}, p, attractive);
+            for (Index r = 0; r < d.rows(); ++r) {
+              for (Index c = 0; c < d.cols(); ++c) {
+                const double want = u(r, c);
+                const double got = at(d(r, c), r, c);
+                ASSERT_TRUE(got == want || (std::isnan(got) && std::isnan(want)))
+                    << "scale " << scale << " offset " << offset << " rho0 " << rho0 << " eta "
+                    << eta << " attractive " << attractive << " cell (" << r << ", " << c
+                    << "): " << got << " vs " << want;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  FieldParams bad;
+  bad.distance_scale = -1.0;
+  EXPECT_THROW(CellPotential({0, 0}, bad), std::invalid_argument);
 }
 
 TEST(Fields, SingleRowGridHasZeroRowGradient) {

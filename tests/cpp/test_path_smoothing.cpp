@@ -75,7 +75,7 @@ TEST(PathSmoothing, TheHybridsStaircaseOnMap2Turns) {
   // The default hybrid (length_weighted on the total field) turns through 101 radians.
   const HybridResult r = plan_hybrid(m.grid.occupancy(), m.start, m.goal);
   ASSERT_EQ(r.status, PlanStatus::REACHED);
-  const SmoothResult s = smooth_path(r.path.cast<double>(), r.distance, r.potential_field);
+  const SmoothResult s = smooth_path(r.path.cast<double>(), r.distance, r.potential_field());
   EXPECT_GT(s.before.smoothness, 100.0);  // the grid staircase
   EXPECT_LT(s.after.smoothness, 0.25 * s.before.smoothness);
   EXPECT_LE(s.after.length, s.before.length);

@@ -20,6 +20,7 @@
 #pragma once
 
 #include "hapf/checked_potential.hpp"
+#include "hapf/fields.hpp"
 #include "hapf/grid.hpp"
 #include "hapf/grid_graph.hpp"
 #include "hapf/heuristics.hpp"
@@ -72,6 +73,9 @@ class AStarPlanner {
   /// Convenience: views of arrays that outlive the planner.
   AStarPlanner(const OccupancyArray& occupancy, const FieldArray& potential,
                const AStarParams& params = {});
+  /// A* on `potential` computed from `distance` (the occupancy's transform, alive while the planner is) at each cell the search reads, instead of a field array.
+  AStarPlanner(OccupancyMap occupancy, FieldMap distance, const CellPotential& potential,
+               const AStarParams& params = {});
 
   /// The optimal path from start to goal under `heuristic`; throws std::out_of_range when either is off the grid.
   AStarResult plan(const Cell& start, const Cell& goal,
@@ -94,7 +98,7 @@ class AStarPlanner {
     PlanStatus status;  // REACHED, NO_PATH (open list exhausted), EXPANSION_LIMIT or TIME_LIMIT
     std::int64_t expansions;
   };
-  template <CostModel Model, typename OpenListType>
+  template <CostModel Model, typename OpenListType, bool Computed>
   SearchEnd search(const GridGraph& graph, Index start_id, Index goal_id, const BoundHeuristic& h,
                    std::uint32_t open_mark);
   FieldView distance();
@@ -103,6 +107,9 @@ class AStarPlanner {
   FieldMap potential_;
   std::optional<FieldMap> distance_view_;
   FieldArray distance_owned_;  // Computed on first need when no distance was given.
+  // With a computed potential, U at a cell comes from it and the distance, and
+  // potential_ (a view of the distance) only gives the shape.
+  std::optional<CellPotential> computed_;
   AStarParams params_;
   Index rows_;
   Index cols_;

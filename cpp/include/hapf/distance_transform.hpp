@@ -8,8 +8,6 @@
 
 #include "hapf/grid.hpp"
 
-#include <functional>
-
 namespace hapf {
 
 /// Bytes per cell a distance transform allocates, at most: the float64 output and an int16 (under 16384 rows) or int32 scratch.
@@ -20,13 +18,6 @@ FieldArray distance_transform(OccupancyView occupancy);
 
 /// The same transform written into `out`, which must have the occupancy's shape.
 void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out);
-
-/// Called with [r0, r1) once those rows of the output are final, on the thread that wrote them.
-using RowsDone = std::function<void(Index r0, Index r1)>;
-
-/// distance_transform_into calling `rows_done` on each block of a few finished rows while they are in cache (to fuse a pass over them).
-void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out,
-                             const RowsDone& rows_done);
 
 /// Rows [row0, row1) of the transform only, into `out` ((row1 - row0) x cols): the column pass covers every row, the row pass these.
 void distance_transform_rows_into(OccupancyView occupancy, Index row0, Index row1,

@@ -13,6 +13,9 @@
 #include "hapf/grid.hpp"
 #include "hapf/params.hpp"
 
+#include <cmath>
+#include <limits>
+
 namespace hapf {
 
 /// The parameters of FieldParams: X(type, name, default, rule, doc) each (params.hpp).
@@ -56,15 +59,46 @@ struct Fields {
   FieldParams params;       ///< The parameters the fields were built with.
 };
 
-/// The distance transform and one potential field built with it.
-struct DistanceAndField {
-  FieldArray distance;  ///< Euclidean distance to the nearest obstacle, in cells.
-  FieldArray field;     ///< potential_field(distance, goal, params, attractive), bit for bit.
-};
+/// U at one cell from its obstacle distance, with potential_field()'s arithmetic: bit for bit its value there.
+class CellPotential {
+ public:
+  /// The field for `goal` under `params` (validated), with U_att when `attractive`, else U_rep alone.
+  CellPotential(const Cell& goal, const FieldParams& params, bool attractive = true);
 
-/// The transform with the field fused into its last pass (buffers from the field pool); throws on bad parameters or a goal off the grid.
-DistanceAndField distance_and_potential(OccupancyView occupancy, const Cell& goal,
-                                        const FieldParams& params, bool attractive = true);
+  /// U at (row, col), whose distance to the nearest obstacle is `distance` cells.
+  double operator()(double distance, Index row, Index col) const {
+    // The cases and the order of operations of potential_field's rows (fields.cpp).
+    const double rho = power_of_two_ ? distance * inverse_scale_ + offset_
+                                     : distance / scale_ + offset_;
+    double rep;
+    if (half_eta_ == 0.0) {
+      rep = rho == 0.0 ? kInfinity : 0.0;
+    } else {
+      const double excess = unbounded_ ? 1.0 / rho : (rho0_ - rho) / (rho * rho0_);
+      rep = rho == 0.0 ? kInfinity : (rho < rho0_ ? (half_eta_ * excess) * excess : 0.0);
+    }
+    if (!attractive_) return rep;
+    const double dr = static_cast<double>(row - goal_.row);
+    const double dc = static_cast<double>(col - goal_.col);
+    return half_xi_ * (dc * dc + dr * dr) + rep;
+  }
+
+  /// The goal the attractive part pulls to.
+  const Cell& goal() const { return goal_; }
+  /// The parameters of the field.
+  const FieldParams& params() const { return params_; }
+  /// True when U_att is included.
+  bool attractive() const { return attractive_; }
+
+ private:
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  FieldParams params_;
+  Cell goal_;
+  bool attractive_;
+  bool power_of_two_;  // distance_scale = 2^k with 1 / scale normal: d / s == d * (1 / s)
+  bool unbounded_;     // rho0 = +inf
+  double scale_, inverse_scale_, offset_, rho0_, half_xi_, half_eta_;
+};
 
 /// U_rep for an obstacle distance d in cells.
 double repulsive_potential(double distance, const FieldParams& params);

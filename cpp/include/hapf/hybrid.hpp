@@ -6,6 +6,9 @@
 #include "hapf/astar.hpp"
 #include "hapf/fields.hpp"
 
+#include <memory>
+#include <mutex>
+
 namespace hapf {
 
 /// Which field enters the A* cost.
@@ -32,16 +35,27 @@ struct HybridResult : AStarResult {
   HybridResult(HybridResult&&) = default;
   HybridResult& operator=(const HybridResult&) = default;
   HybridResult& operator=(HybridResult&&) = default;
-  /// Hands the two fields' buffers to the field pool (field_pool.hpp) for the next plan.
+  /// Hands the fields' buffers to the field pool (field_pool.hpp) for the next plan.
   ~HybridResult();
-  FieldArray distance;         ///< The distance transform, in cells.
-  FieldArray potential_field;  ///< The field that entered the cost.
-  FieldParams field_params;    ///< The parameters of the field.
-  Cell goal;                   ///< The goal the field was built for.
+  FieldArray distance;       ///< The distance transform, in cells.
+  FieldParams field_params;  ///< The parameters of the field.
+  Cell goal;                 ///< The goal the field was built for.
   HybridPotential potential = HybridPotential::TOTAL;  ///< Which field entered the cost.
+
+  /// The field that entered the cost, potential_field(distance, goal, field_params, potential == TOTAL): built from `distance` on the first call (thread-safe), then kept and shared by copies.
+  const FieldArray& potential_field() const;
+
+ private:
+  // Why lazy: the search computes U at the cells it reads (about 1 in 150 at x8), so the
+  // whole field, a pass over the grid, is built only for a caller that asks for it.
+  struct LazyField {
+    std::once_flag once;
+    FieldArray field;
+  };
+  std::shared_ptr<LazyField> field_ = std::make_shared<LazyField>();
 };
 
-/// The distance transform, the chosen field for `goal` and A* on it (no other array is built); throws on bad input.
+/// The distance transform and A* on the chosen field for `goal`, computed where the search reads it (no other array is built); throws on bad input.
 HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell& goal,
                          const FieldParams& field_params = FieldParams::paper_table2(),
                          const AStarParams& astar_params = {},
