@@ -70,6 +70,8 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
     from_ = std::move(kept.from);
     stamp_ = std::move(kept.stamp);
     generation_ = kept.generation;
+    radix_ = std::move(kept.radix);
+    four_ary_ = std::move(kept.four_ary);
     kept.cells = 0;
     return;
   }
@@ -88,6 +90,8 @@ AStarPlanner::~AStarPlanner() {
   kept.from = std::move(from_);
   kept.stamp = std::move(stamp_);
   kept.generation = generation_;
+  kept.radix = std::move(radix_);
+  kept.four_ary = std::move(four_ary_);
   kept.cells = rows_ * cols_;
 }
 
@@ -112,6 +116,16 @@ FieldView AStarPlanner::distance() {
   return distance_owned_;
 }
 
+template <>
+RadixHeap& AStarPlanner::open_list<RadixHeap>() {
+  return radix_;
+}
+
+template <>
+FourAryHeap& AStarPlanner::open_list<FourAryHeap>() {
+  return four_ary_;
+}
+
 template <CostModel Model, typename OpenListType, bool Computed>
 AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start_id, Index goal_id,
                                              const BoundHeuristic& h, std::uint32_t open_mark) {
@@ -134,8 +148,8 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
   std::uint8_t* from_at = from_.get();
   std::uint32_t* stamp_at = stamp_.get();
   const Index cols = cols_;
-  OpenListType open;
-  open.reserve(1024);
+  OpenListType& open = open_list<OpenListType>();
+  open.clear();
   const auto push = [&](double f, double g, Index cell) {
     open.push(open_entry(f, g, static_cast<std::uint32_t>(cell)));
   };

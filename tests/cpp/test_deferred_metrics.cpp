@@ -30,6 +30,24 @@ TEST(DeferredMetrics, EqualPathMetricsAndReadTheMapAsItWas) {
   EXPECT_THROW(DeferredMetrics::of_path(path, occ, FieldArray::Zero(3, 3)), std::invalid_argument);
 }
 
+// A view into a wider map (rows with a stride) is copied row by row as the map it shows.
+TEST(DeferredMetrics, CopyAStridedViewOfTheMap) {
+  OccupancyArray wide = OccupancyArray::Zero(12, 40);
+  wide.block(3, 16, 6, 2).setOnes();  // the wall at columns 6-7 of the view
+  wide.block(0, 0, 12, 10).setOnes(); // outside the view
+  const OccupancyArray occ = wide.middleCols(10, 15);
+  const FieldArray u = FieldArray::Constant(12, 15, 0.5);
+  PathArray path(6, 2);
+  path << 1, 1, 2, 2, 2, 3, 2, 4, 1, 5, 1, 6;
+  const PathMetrics want = path_metrics(path, distance_transform(occ), u);
+  const OccupancyView view = wide.middleCols(10, 15);
+  ASSERT_NE(view.outerStride(), view.cols());
+  const PathMetrics got = DeferredMetrics::of_path(path, view, u)->get();
+  EXPECT_EQ(got.min_clearance, want.min_clearance);
+  EXPECT_EQ(got.mean_clearance, want.mean_clearance);
+  EXPECT_EQ(got.collision_free, want.collision_free);
+}
+
 TEST(DeferredMetrics, RunTheirComputationOnceOnFirstRead) {
   int calls = 0;
   DeferredMetrics m([&] {

@@ -24,6 +24,7 @@
 #include "hapf/grid.hpp"
 #include "hapf/grid_graph.hpp"
 #include "hapf/heuristics.hpp"
+#include "hapf/open_list.hpp"
 #include "hapf/params.hpp"
 #include "hapf/plan_result.hpp"
 
@@ -126,6 +127,13 @@ class AStarPlanner {
   std::unique_ptr<std::uint8_t[]> from_;
   std::unique_ptr<std::uint32_t[], FreeDeleter> stamp_;
   std::uint32_t generation_ = 0;
+  // The open lists, kept between queries. Why: a search at x4 pushes about a million
+  // entries, and open lists built afresh faulted in their pages on every query (13% of
+  // a query's time in perf).
+  RadixHeap radix_;
+  FourAryHeap four_ary_;
+  template <typename OpenListType>
+  OpenListType& open_list();
   // The search state of a destroyed planner, kept by its thread for the next planner of
   // the same number of cells (astar.cpp says why).
   struct Spare {
@@ -134,6 +142,8 @@ class AStarPlanner {
     std::unique_ptr<std::uint8_t[]> from;
     std::unique_ptr<std::uint32_t[], FreeDeleter> stamp;
     std::uint32_t generation = 0;
+    RadixHeap radix;
+    FourAryHeap four_ary;
   };
   static Spare& spare();
 

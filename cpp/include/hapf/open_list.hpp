@@ -57,6 +57,8 @@ class FourAryHeap {
   std::size_t size() const { return items_.size(); }
   /// Reserves room for n entries.
   void reserve(std::size_t n) { items_.reserve(n); }
+  /// Removes every entry, keeping the storage for the next search.
+  void clear() { items_.clear(); }
 
   /// Adds an entry.
   void push(const OpenEntry& e) {
@@ -113,6 +115,14 @@ class RadixHeap {
   std::size_t size() const { return size_; }
   /// Reserves room for n entries of equal f.
   void reserve(std::size_t n) { equal_.reserve(n); }
+  /// Removes every entry, keeping the buckets' storage for the next search.
+  void clear() {
+    equal_.clear();
+    for (std::vector<OpenEntry>& bucket : buckets_) bucket.clear();
+    nonempty_ = 0;
+    last_ = 0;
+    size_ = 0;
+  }
 
   /// Adds an entry. An f below the last popped one is raised to it.
   void push(OpenEntry e) {
