@@ -14,8 +14,9 @@ round times, one after the other:
   attractive bound, as plan_hybrid does) and the path's metrics (``path_metrics``).
 
 plan_hybrid builds no field (its search computes U where it reads it, and the result
-builds the field when first asked), so it costs less than the sum of its parts. Each figure is the median over the rounds of its time divided by that
-round's pass. Writes benchmarks/results/passes.md and passes.json.
+builds the field when first asked), so it costs less than the sum of its parts. Each
+figure is the median over the rounds of its time divided by that round's pass. Writes
+benchmarks/results/passes.md and passes.json.
 """
 
 from __future__ import annotations
