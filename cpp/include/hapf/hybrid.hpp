@@ -27,7 +27,7 @@ struct EnumNames<HybridPotential> {
   }};  ///< Every choice with its name.
 };
 
-/// The search of one hybrid plan (the A* result) and the two fields it needed.
+/// The search of one hybrid plan (the A* result), the distance transform it ran on and, on demand, its field.
 struct HybridResult : AStarResult {
   /// Copyable and movable like any value; only the destructor is user-declared.
   HybridResult() = default;
