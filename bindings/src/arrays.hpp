@@ -144,29 +144,20 @@ inline py::array occupancy_view(const OccupancyArray& occupancy, py::handle owne
   return a;
 }
 
-/// Output buffers for numpy, drawn from and handed back to the core's pool (field_pool.hpp).
-class FieldRecycler {
- public:
-  static FieldRecycler& instance() {
-    static FieldRecycler* recycler = new FieldRecycler();  // never destroyed: capsules may outlive statics
-    return *recycler;
-  }
-  /// A rows x cols buffer (contents undefined), reused when one of that size is kept.
-  std::unique_ptr<FieldArray> take(Index rows, Index cols) {
-    return std::make_unique<FieldArray>(pooled_field(rows, cols));
-  }
-  /// Hands `buffer`'s storage to the pool and deletes the emptied array.
-  void give(FieldArray* buffer) {
-    recycle_field(*buffer);
-    delete buffer;
-  }
-};
+/// A rows x cols output buffer for numpy (contents undefined), from the core's pool of released ones (field_pool.hpp).
+inline std::unique_ptr<FieldArray> pooled_output(Index rows, Index cols) {
+  return std::make_unique<FieldArray>(pooled_field(rows, cols));
+}
 
 /// Hands a field to numpy without a copy: the array owns the Eigen storage, which goes
-/// back to the FieldRecycler when numpy releases it.
+/// back to the field pool when numpy releases it.
 inline py::array to_numpy(std::unique_ptr<FieldArray> field) {
   FieldArray* owned = field.release();
-  py::capsule release(owned, [](void* p) { FieldRecycler::instance().give(static_cast<FieldArray*>(p)); });
+  py::capsule release(owned, [](void* p) {
+    auto* buffer = static_cast<FieldArray*>(p);
+    recycle_field(*buffer);
+    delete buffer;
+  });
   return py::array_t<double>({owned->rows(), owned->cols()}, owned->data(), release);
 }
 

@@ -12,7 +12,7 @@ void bind_distance_transform(py::module_& m) {
         require_memory(occ.array.shape(0), occ.array.shape(1), kDistanceBytesPerCell,
                        "distance_transform");
         std::unique_ptr<FieldArray> out =
-            FieldRecycler::instance().take(occ.array.shape(0), occ.array.shape(1));
+            pooled_output(occ.array.shape(0), occ.array.shape(1));
         {
           py::gil_scoped_release release;
           distance_transform_into(occ.view(), *out);

@@ -62,7 +62,7 @@ void bind_fields(py::module_& m) {
         // buffer, taken here, needs its memory checked first.
         require_memory(d.array.shape(0), d.array.shape(1), 8.0, "potential_field");
         std::unique_ptr<FieldArray> out =
-            FieldRecycler::instance().take(d.array.shape(0), d.array.shape(1));
+            pooled_output(d.array.shape(0), d.array.shape(1));
         {
           py::gil_scoped_release release;
           potential_field_into(d.view(), g, p, attractive, *out);

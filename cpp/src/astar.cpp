@@ -65,33 +65,23 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
   // plain way to call plan_astar, query after query on maps of one size, then pays it
   // once per thread. The stamps stay valid: the generation goes on from the last planner.
   Spare& kept = spare();
-  if (kept.cells == rows_ * cols_ && kept.g) {
-    g_ = std::move(kept.g);
-    from_ = std::move(kept.from);
-    stamp_ = std::move(kept.stamp);
-    generation_ = kept.generation;
-    radix_ = std::move(kept.radix);
-    four_ary_ = std::move(kept.four_ary);
+  if (kept.cells == rows_ * cols_ && kept.state.g) {
+    state_ = std::move(kept.state);
     kept.cells = 0;
     return;
   }
   require_memory(rows_, cols_, 13.0, "AStarPlanner");  // g (8), move (1), stamp (4)
   const auto n = static_cast<size_t>(rows_ * cols_);
-  g_.reset(new double[n]);
-  from_.reset(new std::uint8_t[n]);
-  stamp_.reset(static_cast<std::uint32_t*>(std::calloc(n, sizeof(std::uint32_t))));
-  if (!stamp_) throw std::bad_alloc();
+  state_.g.reset(new double[n]);
+  state_.from.reset(new std::uint8_t[n]);
+  state_.stamp.reset(static_cast<std::uint32_t*>(std::calloc(n, sizeof(std::uint32_t))));
+  if (!state_.stamp) throw std::bad_alloc();
 }
 
 AStarPlanner::~AStarPlanner() {
-  if (!g_ || !from_ || !stamp_ || rows_ * cols_ > kSpareCells) return;
+  if (!state_.g || !state_.from || !state_.stamp || rows_ * cols_ > kSpareCells) return;
   Spare& kept = spare();
-  kept.g = std::move(g_);
-  kept.from = std::move(from_);
-  kept.stamp = std::move(stamp_);
-  kept.generation = generation_;
-  kept.radix = std::move(radix_);
-  kept.four_ary = std::move(four_ary_);
+  kept.state = std::move(state_);
   kept.cells = rows_ * cols_;
 }
 
@@ -118,12 +108,12 @@ FieldView AStarPlanner::distance() {
 
 template <>
 RadixHeap& AStarPlanner::open_list<RadixHeap>() {
-  return radix_;
+  return state_.radix;
 }
 
 template <>
 FourAryHeap& AStarPlanner::open_list<FourAryHeap>() {
-  return four_ary_;
+  return state_.four_ary;
 }
 
 template <CostModel Model, typename OpenListType, bool Computed>
@@ -144,9 +134,9 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
   };
   // The state in locals: stores through them cannot change them, so the compiler keeps
   // them in registers instead of reloading the members after every store.
-  double* g_at = g_.get();
-  std::uint8_t* from_at = from_.get();
-  std::uint32_t* stamp_at = stamp_.get();
+  double* g_at = state_.g.get();
+  std::uint8_t* from_at = state_.from.get();
+  std::uint32_t* stamp_at = state_.stamp.get();
   const Index cols = cols_;
   OpenListType& open = open_list<OpenListType>();
   open.clear();
@@ -220,11 +210,11 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
   }
 
   // A new generation invalidates every entry of the previous query at once.
-  if (++generation_ >= (1u << 31)) {
-    std::fill(stamp_.get(), stamp_.get() + rows_ * cols_, 0u);
-    generation_ = 1;
+  if (++state_.generation >= (1u << 31)) {
+    std::fill(state_.stamp.get(), state_.stamp.get() + rows_ * cols_, 0u);
+    state_.generation = 1;
   }
-  const std::uint32_t open_mark = 2 * generation_;
+  const std::uint32_t open_mark = 2 * state_.generation;
   const std::uint32_t closed_mark = open_mark + 1;
   const GridGraph graph(occupancy_, params_.connectivity, params_.corner_cutting);
   const BoundHeuristic h(heuristic, goal, params_.connectivity, params_.cost_model,
@@ -250,7 +240,7 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
   if (params_.record_expanded) {
     result.expanded.resize(rows_, cols_);
     for (Index i = 0; i < rows_ * cols_; ++i) {
-      result.expanded.data()[i] = stamp_[i] == closed_mark ? 1 : 0;
+      result.expanded.data()[i] = state_.stamp[i] == closed_mark ? 1 : 0;
     }
   }
   if (end.status != PlanStatus::REACHED) {
@@ -260,9 +250,9 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
 
   // Step 4: walk the recorded moves back from the goal.
   result.status = PlanStatus::REACHED;
-  result.cost = g_[goal_id];
+  result.cost = state_.g[goal_id];
   const auto previous = [&](Index v) {
-    const Move& m = kMoves[from_[v]];
+    const Move& m = kMoves[state_.from[v]];
     return v - m.dr * cols_ - m.dc;
   };
   Index count = 1;
@@ -275,7 +265,7 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
     result.path(i, 0) = v / cols_;
     result.path(i, 1) = v % cols_;
     if (v == start_id) break;
-    is_diagonal(from_[v]) ? ++diagonal : ++straight;
+    is_diagonal(state_.from[v]) ? ++diagonal : ++straight;
   }
   // Counted, not summed, so the length is exactly a + b sqrt 2.
   result.length = static_cast<double>(straight) + kSqrt2 * static_cast<double>(diagonal);

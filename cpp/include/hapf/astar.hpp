@@ -114,36 +114,34 @@ class AStarPlanner {
   AStarParams params_;
   Index rows_;
   Index cols_;
-  // Search state. stamp_[i] is 2 * generation_ once cell i is on the open list and
-  // 2 * generation_ + 1 once it is expanded; any other value means "not seen in this
-  // query", so buffers need no clearing between queries. g_ and from_ (the move that
+  // Search state. stamp[i] is 2 * generation once cell i is on the open list and
+  // 2 * generation + 1 once it is expanded; any other value means "not seen in this
+  // query", so buffers need no clearing between queries. g and from (the move that
   // reached the cell, 1 byte instead of an 8-byte parent index) are valid where seen.
-  // g_ and from_ are left uninitialised and stamp_ comes from calloc: the pages of a
-  // large map are then only touched where the search goes.
+  // g and from are left uninitialised and stamp comes from calloc: the pages of a
+  // large map are then only touched where the search goes. The open lists are kept
+  // between queries too. Why: a search at x4 pushes about a million entries, and open
+  // lists built afresh faulted in their pages on every query (13% of a query's time in
+  // perf).
   struct FreeDeleter {
     void operator()(void* p) const { std::free(p); }
   };
-  std::unique_ptr<double[]> g_;
-  std::unique_ptr<std::uint8_t[]> from_;
-  std::unique_ptr<std::uint32_t[], FreeDeleter> stamp_;
-  std::uint32_t generation_ = 0;
-  // The open lists, kept between queries. Why: a search at x4 pushes about a million
-  // entries, and open lists built afresh faulted in their pages on every query (13% of
-  // a query's time in perf).
-  RadixHeap radix_;
-  FourAryHeap four_ary_;
-  template <typename OpenListType>
-  OpenListType& open_list();
-  // The search state of a destroyed planner, kept by its thread for the next planner of
-  // the same number of cells (astar.cpp says why).
-  struct Spare {
-    Index cells = 0;
+  struct SearchState {
     std::unique_ptr<double[]> g;
     std::unique_ptr<std::uint8_t[]> from;
     std::unique_ptr<std::uint32_t[], FreeDeleter> stamp;
     std::uint32_t generation = 0;
     RadixHeap radix;
     FourAryHeap four_ary;
+  };
+  SearchState state_;
+  template <typename OpenListType>
+  OpenListType& open_list();
+  // The search state of a destroyed planner, kept by its thread for the next planner of
+  // the same number of cells (astar.cpp says why).
+  struct Spare {
+    Index cells = 0;
+    SearchState state;
   };
   static Spare& spare();
 
