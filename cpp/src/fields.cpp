@@ -85,99 +85,75 @@ double repulsive_potential(double distance, const FieldParams& params) {
 
 namespace {
 
-// Rows of U_att and U_rep (either may be null) and of their sum, from the distance,
-// fused in one pass so that each cell is read once. Why fused: the arrays written are
-// the whole cost; numpy's version makes about ten passes. Written as whole-row selects,
-// without branches, so that the compiler vectorises it; the result equals
-// repulsive_potential() cell for cell (checked by the tests). Built once per call and
-// shared read-only by the threads: the column offsets (c - goal.col)^2 are computed once.
-class RowAssembler {
- public:
-  using Row = Eigen::Array<double, 1, Eigen::Dynamic>;
-
-  // Columns [c0, c1) of each row (all by default); the outputs are full-width arrays.
-  RowAssembler(Index width, const Cell& goal, const FieldParams& params, Index c0 = 0,
-               Index c1 = -1)
-      : params_(params), goal_(goal), width_(width), c0_(c0), cols_((c1 < 0 ? width : c1) - c0),
-        dc2_(cols_) {
-    scale_is_power_of_two_ = is_power_of_two_scale(params_.distance_scale);
-    inverse_scale_ = 1.0 / params_.distance_scale;
-    for (Index c = 0; c < cols_; ++c) {
-      const double dc = static_cast<double>(c0_ + c - goal_.col);
-      dc2_(c) = dc * dc;
-    }
-  }
-
-  // Rows [r0, r1).
-  void rows(FieldView distance, Index r0, Index r1, double* attractive, double* repulsive,
-            double* total, bool with_attractive) const {
-    const double half_xi = 0.5 * params_.attractive_gain;
-    const double half_eta = 0.5 * params_.repulsive_gain;
-    const double rho0 = params_.influence_distance;
-    // Row buffers allocated once per call, not per row.
-    Row rep(cols_), rho(cols_), att(cols_);
-    for (Index r = r0; r < r1; ++r) {
-      const double dr = static_cast<double>(r - goal_.row);
-      const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride() + c0_, cols_);
-      // d / s is d * (1 / s) exactly when s is a power of two (is_power_of_two_scale).
-      if (scale_is_power_of_two_) {
-        rho = d * inverse_scale_ + params_.distance_offset;
-      } else {
-        rho = d / params_.distance_scale + params_.distance_offset;
-      }
-      // The same cases and arithmetic as repulsive_potential, a row at a time.
-      if (half_eta == 0.0) {
-        rep = (rho == 0.0).select(kInf, Row::Zero(cols_));
-      } else {
-        // The excess 1/rho - 1/rho0, then (half_eta * excess) * excess in that order, so
-        // that the roundings are repulsive_potential's.
-        if (std::isinf(rho0)) {
-          rep = rho.inverse();
-          rep = (rho == 0.0).select(kInf, (rho < rho0).select((half_eta * rep) * rep, 0.0));
-        } else {
-          // Why in blocks: most cells lie beyond the reach rho0, where U_rep is exactly 0,
-          // and a block with none inside it skips the two divisions per cell.
-          for (Index b = 0; b < cols_; b += kBlock) {
-            const Index n = std::min(kBlock, cols_ - b);
-            auto rb = rho.segment(b, n);
-            auto out = rep.segment(b, n);
-            if ((rb < rho0).any()) {
-              out = (rho0 - rb) / (rb * rho0);
-              out = (rb == 0.0).select(kInf, (rb < rho0).select((half_eta * out) * out, 0.0));
-            } else {
-              out.setZero();  // rho >= rho0 > 0 throughout: no barrier, no repulsion
-            }
-          }
-        }
-      }
-      const Index at = r * width_ + c0_;
-      Eigen::Map<Row> out(total + at, cols_);
-      if (attractive || with_attractive) att = half_xi * (dc2_ + dr * dr);
-      if (attractive) Eigen::Map<Row>(attractive + at, cols_) = att;
-      if (with_attractive) {
-        out = att + rep;
-      } else {
-        out = rep;
-      }
-      if (repulsive) Eigen::Map<Row>(repulsive + at, cols_) = rep;
-    }
-  }
-
- private:
-  static constexpr Index kBlock = 32;  // cells tested together for the reach
-  FieldParams params_;
-  Cell goal_;
-  Index width_, c0_, cols_;
-  Row dc2_;
-  bool scale_is_power_of_two_ = false;
-  double inverse_scale_ = 1.0;
-};
-
+// Rows [r0, r1) of U_att and U_rep (either may be null) and of their sum, from the
+// distance, fused in one pass so that each cell is read once. Why fused: the arrays
+// written are the whole cost; numpy's version makes about ten passes. Written as
+// whole-row selects, without branches, so that the compiler vectorises it; the result
+// equals repulsive_potential() cell for cell (checked by the tests).
 void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& params, Index r0,
                    Index r1, double* attractive, double* repulsive, double* total,
                    bool with_attractive, Index c0 = 0, Index c1 = -1) {
-  RowAssembler(distance.cols(), goal, params, c0, c1)
-      .rows(distance, r0, r1, attractive, repulsive, total, with_attractive);
+  // Columns [c0, c1) of each row (all by default); the outputs are full-width arrays.
+  using Row = Eigen::Array<double, 1, Eigen::Dynamic>;
+  constexpr Index kBlock = 32;  // cells tested together for the reach
+  const Index width = distance.cols();
+  if (c1 < 0) c1 = width;
+  const Index cols = c1 - c0;
+  const double half_xi = 0.5 * params.attractive_gain;
+  const double half_eta = 0.5 * params.repulsive_gain;
+  // d / s is d * (1 / s) exactly when s is a power of two (is_power_of_two_scale).
+  const bool power_of_two = is_power_of_two_scale(params.distance_scale);
+  const double inverse_scale = 1.0 / params.distance_scale;
+  Row dc2(cols);
+  for (Index c = 0; c < cols; ++c) {
+    const double dc = static_cast<double>(c0 + c - goal.col);
+    dc2(c) = dc * dc;
+  }
+  // Row buffers allocated once per call, not per row.
+  Row rep(cols), rho(cols), att(cols);
+  const double rho0 = params.influence_distance;
+  for (Index r = r0; r < r1; ++r) {
+    const double dr = static_cast<double>(r - goal.row);
+    const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride() + c0, cols);
+    if (power_of_two) {
+      rho = d * inverse_scale + params.distance_offset;
+    } else {
+      rho = d / params.distance_scale + params.distance_offset;
+    }
+    // The same cases and arithmetic as repulsive_potential, a row at a time.
+    if (half_eta == 0.0) {
+      rep = (rho == 0.0).select(kInf, Row::Zero(cols));
+    } else if (std::isinf(rho0)) {
+      // The excess 1/rho - 1/rho0, then (half_eta * excess) * excess in that order, so
+      // that the roundings are repulsive_potential's.
+      rep = rho.inverse();
+      rep = (rho == 0.0).select(kInf, (rho < rho0).select((half_eta * rep) * rep, 0.0));
+    } else {
+      // Why in blocks: most cells lie beyond the reach rho0, where U_rep is exactly 0,
+      // and a block with none inside it skips the two divisions per cell.
+      for (Index b = 0; b < cols; b += kBlock) {
+        const Index n = std::min(kBlock, cols - b);
+        auto rb = rho.segment(b, n);
+        auto out = rep.segment(b, n);
+        if ((rb < rho0).any()) {
+          out = (rho0 - rb) / (rb * rho0);
+          out = (rb == 0.0).select(kInf, (rb < rho0).select((half_eta * out) * out, 0.0));
+        } else {
+          out.setZero();  // rho >= rho0 > 0 throughout: no barrier, no repulsion
+        }
+      }
+    }
+    const Index at = r * width + c0;
+    Eigen::Map<Row> out(total + at, cols);
+    if (attractive || with_attractive) att = half_xi * (dc2 + dr * dr);
+    if (attractive) Eigen::Map<Row>(attractive + at, cols) = att;
+    if (with_attractive) {
+      out = att + rep;
+    } else {
+      out = rep;
+    }
+    if (repulsive) Eigen::Map<Row>(repulsive + at, cols) = rep;
+  }
 }
 
 constexpr Index kGrainCells = 1 << 15;
