@@ -22,7 +22,6 @@ benchmarks/results/passes.md and passes.json.
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import sys
 import time
@@ -35,7 +34,7 @@ import numpy as np
 import hapf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_peers import OUT, problem
+from bench_peers import problem, write_results
 
 
 def timed(fn: Callable[[], Any]) -> float:
@@ -115,10 +114,7 @@ def main() -> int:
         print(f"scale x{scale} ...", file=sys.stderr, flush=True)
         rows.append(bench_scale(scale, args.rounds))
     text = markdown(rows)
-    OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / "passes.md").write_text(text)
-    (OUT / "passes.json").write_text(json.dumps(rows, indent=1))
-    print(text)
+    write_results("passes", text, rows)
     return 0
 
 

@@ -47,6 +47,14 @@ import hapf
 OUT = Path(__file__).resolve().parent / "results"
 
 
+def write_results(name: str, text: str, rows: list[dict[str, Any]]) -> None:
+    """Writes OUT/<name>.md (``text``) and OUT/<name>.json (``rows``), and prints ``text``."""
+    OUT.mkdir(parents=True, exist_ok=True)
+    (OUT / f"{name}.md").write_text(text)
+    (OUT / f"{name}.json").write_text(json.dumps(rows, indent=1))
+    print(text)
+
+
 def problem(scale: int) -> dict[str, Any]:
     m = hapf.paper_map(1)
     occ = np.ascontiguousarray(np.repeat(np.repeat(m.occupancy, scale, 0), scale, 1))

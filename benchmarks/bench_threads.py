@@ -12,7 +12,6 @@ benchmarks/results/threads.md and threads.json.
 
 from __future__ import annotations
 
-import json
 import statistics
 import sys
 import time
@@ -24,7 +23,7 @@ from typing import Any
 import hapf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_peers import OUT, problem
+from bench_peers import problem, write_results
 
 
 def speedup(fn: Callable[[], Any], runs: int, rounds: int = 5) -> dict[str, float]:
@@ -68,10 +67,7 @@ def main() -> int:
         lines.append(f"| {r['call']} | x{r['scale']} | {r['runs']} | {r['one_thread_s']:.3f} | "
                      f"{r['two_threads_s']:.3f} | {r['speedup']:.2f}x |")
     text = "\n".join(lines) + "\n"
-    OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / "threads.md").write_text(text)
-    (OUT / "threads.json").write_text(json.dumps(rows, indent=1))
-    print(text)
+    write_results("threads", text, rows)
     return 0
 
 

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_peers import OUT
+from bench_peers import write_results
 
 import hapf
 
@@ -86,10 +86,7 @@ def main() -> int:
              "| request | median ms | p95 ms |", "|---|---|---|"]
     lines += [f"| {r['case']} | {r['median_ms']:.1f} | {r['p95_ms']:.1f} |" for r in rows]
     text = "\n".join(lines) + "\n"
-    OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / "web.md").write_text(text)
-    (OUT / "web.json").write_text(json.dumps(rows, indent=1))
-    print(text)
+    write_results("web", text, rows)
     return 0
 
 
