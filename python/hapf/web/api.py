@@ -391,10 +391,15 @@ def _field_values(body: Mapping[str, Any], grid: hapf_cpp.GridMap, goal: Cell,
                 raise ApiError(400, f"no navigation function: {nav.status.name}")
             return np.asarray(values, dtype=float)
         field_params = planners.HYBRID.field_params(params)
-        fields = hapf_cpp.compute_fields(np.asarray(grid.occupancy), goal, field_params)
+        occupancy = np.asarray(grid.occupancy)
+        if which == "attractive":
+            return np.asarray(hapf_cpp.compute_fields(occupancy, goal, field_params).attractive)
+        # Why not compute_fields for these: it builds six grids (gradients too) for one.
+        distance = hapf_cpp.distance_transform(occupancy)
+        return np.asarray(hapf_cpp.potential_field(distance, goal, field_params,
+                                                   attractive=which == "total"))
     except (ValueError, IndexError, TypeError) as error:
         raise ApiError(400, str(error)) from None
-    return np.asarray(getattr(fields, which), dtype=float)
 
 
 @lru_cache(maxsize=1)
