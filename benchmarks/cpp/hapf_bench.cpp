@@ -152,6 +152,24 @@ void BM_AStar(benchmark::State& state) {
   state.SetLabel(std::string(to_string(params.cost_model)) + (bound > 0 ? "+bound" : ""));
 }
 
+// Issue 15's one-shot A*: a new planner per query (its thread's spare reused), default
+// parameters but length_weighted and no metrics, on the Table 2 repulsive field.
+void BM_AStarOneShot(benchmark::State& state) {
+  const Problem& p = paper_problem(static_cast<int>(state.range(0)));
+  const FieldArray u = potential_field(distance_transform(p.occupancy), p.goal, p.table2, false);
+  AStarParams params;
+  params.cost_model = CostModel::LENGTH_WEIGHTED;
+  params.compute_metrics = false;
+  Index expansions = 0;
+  for (auto _ : state) {
+    const AStarResult r = plan_astar(p.occupancy, u, p.start, p.goal, params);
+    expansions += *r.expansions;
+    benchmark::DoNotOptimize(r.cost);
+  }
+  state.counters["expansions/s"] =
+      benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
+}
+
 void BM_HybridEndToEnd(benchmark::State& state) {
   const Problem& p = paper_problem(static_cast<int>(state.range(0)));
   for (auto _ : state) {
@@ -403,6 +421,7 @@ BENCHMARK(BM_Apf)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_AStar)
     ->ArgsProduct({{1, 2, 4, 8}, {0, 1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AStarOneShot)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HybridEndToEnd)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RandomMapQueries)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DynamicUpdate)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);

@@ -36,6 +36,17 @@ inline OpenEntry open_entry(double f, double g, std::uint32_t cell) {
   return {(static_cast<std::uint64_t>(~g_bits) << 32) | cell, f_bits};
 }
 
+/// Writes `e` into `slot` one word at a time.
+// Why not a copy of the struct: the entry is built in two registers, and copying it
+// through a const reference spilled it to the stack and reloaded it as one 16-byte word,
+// a load that the two 8-byte stores before it cannot forward. perf annotate put a quarter
+// of an A* search's samples (map 1 at x4) just after those reloads; written word by word,
+// BM_AStarOneShot/4 went from 12.1-12.5 ms to 11.5-12.1 ms (binaries alternating).
+inline void store(OpenEntry& slot, const OpenEntry& e) {
+  slot.tie = e.tie;
+  slot.f = e.f;
+}
+
 /// True if `a` pops before `b`.
 inline bool before(const OpenEntry& a, const OpenEntry& b) {
 #if defined(__SIZEOF_INT128__)
@@ -61,16 +72,16 @@ class FourAryHeap {
   void clear() { items_.clear(); }
 
   /// Adds an entry.
-  void push(const OpenEntry& e) {
+  void push(OpenEntry e) {
     std::size_t hole = items_.size();
-    items_.push_back(e);
+    items_.emplace_back();
     while (hole > 0) {
       const std::size_t parent = (hole - 1) / 4;
       if (!before(e, items_[parent])) break;
       items_[hole] = items_[parent];
       hole = parent;
     }
-    items_[hole] = e;
+    store(items_[hole], e);
   }
 
   /// Removes and returns the first entry; the heap must not be empty.
@@ -162,9 +173,9 @@ class RadixHeap {
   }
 
  private:
-  void put(const OpenEntry& e) {
+  void put(OpenEntry e) {
     const auto b = static_cast<std::size_t>(64 - count_leading_zeros(e.f ^ last_));
-    buckets_[b].push_back(e);
+    store(buckets_[b].emplace_back(), e);
     nonempty_ |= std::uint64_t{1} << (b - 1);
   }
   static int count_leading_zeros(std::uint64_t x) {  // x != 0
