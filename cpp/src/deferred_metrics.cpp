@@ -3,6 +3,10 @@
 #include "hapf/distance_transform.hpp"
 
 #include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <stdexcept>
 
 namespace hapf {
@@ -12,21 +16,54 @@ std::shared_ptr<DeferredMetrics> DeferredMetrics::of_path(const PathArray& path,
   if (occupancy.rows() != potential.rows() || occupancy.cols() != potential.cols()) {
     throw std::invalid_argument("DeferredMetrics: occupancy and potential shapes differ");
   }
-  // Why copy the occupancy and only the potential's samples: the caller's arrays may change
-  // before the metrics are read, and the map is 1 byte a cell where the potential is 8.
-  // Row by row with memcpy: Eigen's copy of a view with a run-time stride goes a byte at
-  // a time, and took 140 us of a 0.77 ms one-shot query on map 1 (a memcpy: 18 us).
-  auto occ = std::make_shared<OccupancyArray>(occupancy.rows(), occupancy.cols());
-  for (Index r = 0; r < occupancy.rows(); ++r) {
-    std::memcpy(occ->data() + r * occupancy.cols(), occupancy.data() + r * occupancy.outerStride(),
-                static_cast<std::size_t>(occupancy.cols()));
-  }
+  // Why keep the occupancy and only the potential's samples: the caller's arrays may
+  // change before the metrics are read, and the map is 1 byte a cell where the potential
+  // is 8. Why as bits: a byte copy of the map was most of what deferring cost (the
+  // allocation faults in its pages, a map's worth of writes); bits are an eighth of that
+  // and the read of the map is the same. The transform unpacks them when first asked.
+  auto bits = std::make_shared<const OccupancyBits>(occupancy);
   auto u = std::make_shared<std::vector<double>>(path_samples(path, potential));
-  return std::make_shared<DeferredMetrics>([path, occ, u] {
+  return std::make_shared<DeferredMetrics>([path, bits, u] {
     if (path.rows() == 0) return PathMetrics{};
-    const FieldArray distance = distance_transform(*occ);
+    const FieldArray distance = distance_transform(bits->unpack());
     return path_metrics(path, path_samples(path, distance), *u, path_collision_free(path, distance));
   });
+}
+
+OccupancyBits::OccupancyBits(OccupancyView occupancy)
+    : rows_(occupancy.rows()), cols_(occupancy.cols()), words_per_row_((cols_ + 63) / 64) {
+  words_.assign(static_cast<std::size_t>(rows_ * words_per_row_), 0);
+  for (Index r = 0; r < rows_; ++r) {
+    const std::uint8_t* row = occupancy.data() + r * occupancy.outerStride();
+    std::uint64_t* out = words_.data() + r * words_per_row_;
+    Index c = 0;
+#if defined(__SSE2__)
+    // 16 cells a step: a byte compare and its sign bits (movemask), four steps a word.
+    const __m128i zero = _mm_setzero_si128();
+    for (; c + 64 <= cols_; c += 64) {
+      std::uint64_t word = 0;
+      for (int k = 0; k < 4; ++k) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + c + 16 * k));
+        const auto free_mask = static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, zero)));
+        word |= static_cast<std::uint64_t>(~free_mask & 0xFFFFu) << (16 * k);
+      }
+      out[c / 64] = word;
+    }
+#endif
+    for (; c < cols_; ++c) {
+      if (row[c] != 0) out[c / 64] |= std::uint64_t{1} << (c % 64);
+    }
+  }
+}
+
+OccupancyArray OccupancyBits::unpack() const {
+  OccupancyArray occupancy(rows_, cols_);
+  for (Index r = 0; r < rows_; ++r) {
+    const std::uint64_t* in = words_.data() + r * words_per_row_;
+    std::uint8_t* row = occupancy.data() + r * cols_;
+    for (Index c = 0; c < cols_; ++c) row[c] = static_cast<std::uint8_t>((in[c / 64] >> (c % 64)) & 1u);
+  }
+  return occupancy;
 }
 
 }  // namespace hapf

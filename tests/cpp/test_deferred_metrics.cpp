@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace hapf {
 namespace {
 
@@ -30,7 +32,7 @@ TEST(DeferredMetrics, EqualPathMetricsAndReadTheMapAsItWas) {
   EXPECT_THROW(DeferredMetrics::of_path(path, occ, FieldArray::Zero(3, 3)), std::invalid_argument);
 }
 
-// A view into a wider map (rows with a stride) is copied row by row as the map it shows.
+// A view into a wider map (rows with a stride) is kept as the map it shows.
 TEST(DeferredMetrics, CopyAStridedViewOfTheMap) {
   OccupancyArray wide = OccupancyArray::Zero(12, 40);
   wide.block(3, 16, 6, 2).setOnes();  // the wall at columns 6-7 of the view
@@ -46,6 +48,30 @@ TEST(DeferredMetrics, CopyAStridedViewOfTheMap) {
   EXPECT_EQ(got.min_clearance, want.min_clearance);
   EXPECT_EQ(got.mean_clearance, want.mean_clearance);
   EXPECT_EQ(got.collision_free, want.collision_free);
+}
+
+// Bits and back, against the bytes: widths on both sides of the 16-cell steps and the
+// 64-cell words, any non-zero byte occupied, and strided views of a wider map.
+TEST(OccupancyBits, UnpackToTheMapTheyWereMadeFrom) {
+  std::mt19937 rng(7);
+  for (const Index cols : {1, 2, 15, 16, 17, 63, 64, 65, 127, 128, 129, 200}) {
+    for (const Index offset : {0, 3}) {
+      OccupancyArray wide(5, cols + 2 * offset + 1);
+      for (Index i = 0; i < wide.size(); ++i) {
+        const auto draw = rng() % 4;  // a quarter each of 0, 1, 255 and 7
+        wide.data()[i] = static_cast<std::uint8_t>(draw == 0 ? 0 : draw == 1 ? 1 : draw == 2 ? 255 : 7);
+      }
+      const OccupancyView view = wide.middleCols(offset, cols);
+      const OccupancyArray got = OccupancyBits(view).unpack();
+      ASSERT_EQ(got.rows(), 5);
+      ASSERT_EQ(got.cols(), cols);
+      for (Index r = 0; r < 5; ++r) {
+        for (Index c = 0; c < cols; ++c) {
+          ASSERT_EQ(got(r, c), view(r, c) != 0 ? 1 : 0) << "cols " << cols << " at (" << r << ", " << c << ")";
+        }
+      }
+    }
+  }
 }
 
 TEST(DeferredMetrics, RunTheirComputationOnceOnFirstRead) {

@@ -7,6 +7,7 @@
 #include "hapf/grid.hpp"
 #include "hapf/path_metrics.hpp"
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -14,13 +15,28 @@
 
 namespace hapf {
 
+/// An occupancy grid kept as one bit a cell (set: occupied, any non-zero byte), row by row.
+class OccupancyBits {
+ public:
+  /// The bits of `occupancy` (read once; the view may have a row stride).
+  explicit OccupancyBits(OccupancyView occupancy);
+  /// The grid back as bytes, 1 for an occupied cell and 0 for a free one.
+  OccupancyArray unpack() const;
+
+ private:
+  Index rows_;
+  Index cols_;
+  Index words_per_row_;
+  std::vector<std::uint64_t> words_;
+};
+
 /// Path metrics computed once, on the first get(); safe to read from several threads.
 class DeferredMetrics {
  public:
   /// Metrics that `compute` gives when first asked for.
   explicit DeferredMetrics(std::function<PathMetrics()> compute) : compute_(std::move(compute)) {}
 
-  /// Metrics of `path` on `occupancy` (copied now) and `potential` (sampled at the points now): path_metrics with the distance transform of the copy.
+  /// Metrics of `path` on `occupancy` (kept now, as bits) and `potential` (sampled at the points now): path_metrics with the distance transform of the copy.
   static std::shared_ptr<DeferredMetrics> of_path(const PathArray& path, OccupancyView occupancy,
                                                   FieldView potential);
 
