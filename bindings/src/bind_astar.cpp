@@ -114,18 +114,12 @@ void bind_astar(py::module_& m) {
         require_same_shape(occ.array, "occupancy", pot.array, "potential");
         const Cell s = to_cell(start, "start");
         const Cell g = to_cell(goal, "goal");
-        AStarParams p = params ? *params : AStarParams{};
+        const AStarParams p = params ? *params : AStarParams{};
         py::gil_scoped_release release;
         // The metrics on first read: a call that never reads them skips their distance
         // transform (deferred_metrics.hpp); the values are the same.
-        const bool metrics = p.compute_metrics;
-        p.compute_metrics = false;
-        AStarResult r = plan_astar(occ.view(), pot.view(), s, g, p,
-                                   Heuristic::attractive_bound(attractive_gain));
-        if (metrics && r.status == PlanStatus::REACHED) {
-          r.deferred_metrics = DeferredMetrics::of_path(r.path.cast<double>(), occ.view(), pot.view());
-        }
-        return r;
+        return plan_astar_metrics_on_read(occ.view(), pot.view(), s, g, p,
+                                          Heuristic::attractive_bound(attractive_gain));
       },
       py::arg("occupancy"), py::arg("potential"), py::arg("start"), py::arg("goal"),
       py::arg("params") = py::none(), py::kw_only(), py::arg("attractive_gain") = 0.0,

@@ -4,6 +4,7 @@
 #include "hapf/distance_transform.hpp"
 #include "hapf/memory.hpp"
 #include "hapf/open_list.hpp"
+#include "hapf/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -293,6 +294,35 @@ AStarResult plan_astar(OccupancyView occupancy, FieldView potential, const Cell&
   AStarPlanner planner(packed_view(occupancy, occ_storage), packed_view(potential, pot_storage),
                        params);
   return planner.plan(start, goal, heuristic);
+}
+
+AStarResult plan_astar_metrics_on_read(OccupancyView occupancy, FieldView potential, const Cell& start,
+                                       const Cell& goal, const AStarParams& params,
+                                       const Heuristic& heuristic) {
+  AStarParams search_params = params;
+  search_params.compute_metrics = false;
+  if (!params.compute_metrics) return plan_astar(occupancy, potential, start, goal, search_params, heuristic);
+  // Why beside the search: the metrics need the map as it is now, and packing it is a
+  // read of the whole map (7% of a query on map 1 at x4), while the search reads a part
+  // of it on one core. A free pool thread packs it meanwhile; a busy pool packs it after.
+  // Packed for a query that finds no path too: by then it is done, or nearly.
+  // Why only on large maps: waking a worker costs tens of microseconds here, more than
+  // packing a small map (15 us on map 1 at x1, where the worker made a query 40 us slower).
+  AStarResult result;
+  std::shared_ptr<const OccupancyBits> bits;
+  const auto search = [&] { result = plan_astar(occupancy, potential, start, goal, search_params, heuristic); };
+  const auto pack = [&] { bits = std::make_shared<const OccupancyBits>(occupancy); };
+  constexpr Index kBesideCells = Index{1} << 20;
+  if (occupancy.rows() * occupancy.cols() >= kBesideCells) {
+    run_both(search, pack);
+  } else {
+    search();
+    pack();
+  }
+  if (result.status == PlanStatus::REACHED) {
+    result.deferred_metrics = DeferredMetrics::of_path(result.path.cast<double>(), bits, potential);
+  }
+  return result;
 }
 
 }  // namespace hapf

@@ -21,9 +21,18 @@ std::shared_ptr<DeferredMetrics> DeferredMetrics::of_path(const PathArray& path,
   // is 8. Why as bits: a byte copy of the map was most of what deferring cost (the
   // allocation faults in its pages, a map's worth of writes); bits are an eighth of that
   // and the read of the map is the same. The transform unpacks them when first asked.
-  auto bits = std::make_shared<const OccupancyBits>(occupancy);
+  return of_path(path, std::make_shared<const OccupancyBits>(occupancy), potential);
+}
+
+std::shared_ptr<DeferredMetrics> DeferredMetrics::of_path(const PathArray& path,
+                                                          std::shared_ptr<const OccupancyBits> occupancy,
+                                                          FieldView potential) {
+  if (!occupancy) throw std::invalid_argument("DeferredMetrics: no occupancy");
+  if (occupancy->rows() != potential.rows() || occupancy->cols() != potential.cols()) {
+    throw std::invalid_argument("DeferredMetrics: occupancy and potential shapes differ");
+  }
   auto u = std::make_shared<std::vector<double>>(path_samples(path, potential));
-  return std::make_shared<DeferredMetrics>([path, bits, u] {
+  return std::make_shared<DeferredMetrics>([path, bits = std::move(occupancy), u] {
     if (path.rows() == 0) return PathMetrics{};
     const FieldArray distance = distance_transform(bits->unpack());
     return path_metrics(path, path_samples(path, distance), *u, path_collision_free(path, distance));

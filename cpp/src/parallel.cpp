@@ -17,6 +17,16 @@ namespace {
 
 std::atomic<int> g_threads{0};
 
+// True on a thread while it runs a pool task: the pool's workers, and a caller inside its
+// own chunk. Why: a loop nested in a task would find the pool busy (its own task holds
+// it) and take that for another caller; it runs on its thread instead.
+thread_local bool t_in_task = false;
+
+struct InTask {
+  InTask() { t_in_task = true; }
+  ~InTask() { t_in_task = false; }
+};
+
 int hardware_threads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 // Workers that live as long as the process. Why a pool: starting a thread costs tens
@@ -62,6 +72,7 @@ class Pool {
     }
     wake_.notify_all();
     try {
+      const InTask in_task;
       body(0, std::min(n, chunk_));
     } catch (...) {
       errors[0] = std::current_exception();
@@ -107,6 +118,7 @@ class Pool {
   // Measured (400 x 600 EDT against OpenCV's, alternating, 41 calls per trial, one noisy
   // hour): median ratio 1.06 with a 200 us spin, 0.66 with 20 us and 0.71 with 50 us.
   void work(int id, unsigned long seen) {
+    t_in_task = true;  // a worker runs nothing but tasks
     for (;;) {
       const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
       while (round_.load(std::memory_order_acquire) == seen &&
@@ -177,7 +189,7 @@ void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>&
   // loop runs on its caller's thread for the next 20 ms (renewed while callers keep
   // meeting): concurrent callers then each get a core, and a lone caller gets the pool
   // back 20 ms after the others stop.
-  if (threads <= 1 || now_ticks() < g_contended_until.load(std::memory_order_relaxed)) {
+  if (threads <= 1 || t_in_task || now_ticks() < g_contended_until.load(std::memory_order_relaxed)) {
     body(0, n);
     return;
   }
@@ -187,6 +199,14 @@ void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>&
     g_contended_until.store(now_ticks() + window.count(), std::memory_order_relaxed);
     body(0, n);
   }
+}
+
+void run_both(const std::function<void()>& first, const std::function<void()>& second) {
+  // Two items of grain 1: the calling thread takes item 0 and a worker item 1, or the
+  // caller both, in order, when the pool is busy, contended or limited to one thread.
+  parallel_for(2, 1, [&](Index begin, Index end) {
+    for (Index i = begin; i < end; ++i) (i == 0 ? first : second)();
+  });
 }
 
 }  // namespace hapf

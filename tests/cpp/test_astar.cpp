@@ -1,4 +1,5 @@
 #include "hapf/astar.hpp"
+#include "hapf/parallel.hpp"
 
 #include <gtest/gtest.h>
 
@@ -254,6 +255,76 @@ TEST(AStar, RandomMapsMatchDijkstraAndPlannerReuse) {
       EXPECT_EQ(fresh.path, r.path);
     }
   }
+}
+
+// Metrics on first read give plan_astar's own result and metrics, from the map as it was
+// at the call; with the pool free (two threads) and with one thread.
+TEST(AStar, MetricsOnReadEqualPlanAStarsAndReadTheMapAsItWas) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (const int threads : {2, 1}) {
+    set_num_threads(threads);
+    for (int trial = 0; trial < 40; ++trial) {
+      const Index rows = 2 + static_cast<Index>(unit(rng) * 30);
+      const Index cols = 2 + static_cast<Index>(unit(rng) * 90);  // across the 64-cell words
+      OccupancyArray occ(rows, cols);
+      FieldArray u(rows, cols);
+      for (Index i = 0; i < occ.size(); ++i) {
+        occ.data()[i] = unit(rng) < 0.25 ? static_cast<std::uint8_t>(1 + trial % 3) : 0;
+        u.data()[i] = unit(rng) * 2;
+      }
+      const Cell s{0, 0};
+      const Cell t{rows - 1, cols - 1};
+      occ(s.row, s.col) = 0;
+      occ(t.row, t.col) = 0;
+      AStarParams p = params(static_cast<CostModel>(trial % 3), 0.5);
+      const AStarResult want = plan_astar(occ, u, s, t, p);
+      AStarResult got = plan_astar_metrics_on_read(occ, u, s, t, p);
+      SCOPED_TRACE(testing::Message() << "threads " << threads << " trial " << trial);
+      ASSERT_EQ(got.status, want.status);
+      EXPECT_EQ(got.cost, want.cost);
+      EXPECT_EQ(got.path, want.path);
+      EXPECT_EQ(got.expansions, want.expansions);
+      EXPECT_EQ(got.deferred_metrics != nullptr, want.status == PlanStatus::REACHED);
+      occ.setOnes();  // later changes do not reach the metrics
+      u.setZero();
+      const PathMetrics& m = got.path_metrics();
+      EXPECT_EQ(m.length, want.metrics.length);
+      EXPECT_EQ(m.min_clearance, want.metrics.min_clearance);
+      EXPECT_EQ(m.mean_clearance, want.metrics.mean_clearance);
+      EXPECT_EQ(m.smoothness, want.metrics.smoothness);
+      EXPECT_EQ(m.potential_cost, want.metrics.potential_cost);
+      EXPECT_EQ(m.collision_free, want.metrics.collision_free);
+    }
+  }
+  // A map of 1 Mi cells or more, where the map is packed beside the search.
+  for (const int threads : {2, 1}) {
+    set_num_threads(threads);
+    OccupancyArray occ = OccupancyArray::Zero(1024, 1030);
+    occ.block(100, 0, 4, 900).setOnes();
+    occ.block(500, 130, 4, 900).setOnes();
+    const FieldArray u = FieldArray::Constant(1024, 1030, 0.25);
+    const AStarResult want = plan_astar(occ, u, {5, 5}, {1000, 1000});
+    const AStarResult got = plan_astar_metrics_on_read(occ, u, {5, 5}, {1000, 1000});
+    occ.setZero();
+    ASSERT_EQ(got.status, PlanStatus::REACHED);
+    EXPECT_EQ(got.path, want.path);
+    EXPECT_EQ(got.path_metrics().min_clearance, want.metrics.min_clearance);
+    EXPECT_EQ(got.path_metrics().mean_clearance, want.metrics.mean_clearance);
+    EXPECT_EQ(got.path_metrics().potential_cost, want.metrics.potential_cost);
+    EXPECT_GT(want.metrics.min_clearance, 0.0);
+  }
+  set_num_threads(0);
+  OccupancyArray occ = OccupancyArray::Zero(4, 5);
+  const FieldArray u = FieldArray::Zero(4, 5);
+  AStarParams p;
+  p.compute_metrics = false;
+  EXPECT_EQ(plan_astar_metrics_on_read(occ, u, {0, 0}, {3, 4}, p).deferred_metrics, nullptr);
+  occ.col(2).setOnes();
+  EXPECT_EQ(plan_astar_metrics_on_read(occ, u, {0, 0}, {3, 4}).status, PlanStatus::NO_PATH);
+  EXPECT_THROW(plan_astar_metrics_on_read(occ, u, {0, 0}, {4, 4}), std::out_of_range);
+  EXPECT_THROW(plan_astar_metrics_on_read(occ, FieldArray::Zero(4, 4), {0, 0}, {3, 4}),
+               std::invalid_argument);
 }
 
 TEST(AStar, WeightedHeuristicIsBounded) {

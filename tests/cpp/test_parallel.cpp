@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -49,6 +50,47 @@ TEST(ParallelFor, ConcurrentCallersBothFinish) {
   }
   for (auto& c : callers) c.join();
   EXPECT_EQ(total.load(), 4 * 50 * 64);
+}
+
+// The thread ids that a pass of two chunks ran on (set_num_threads(2): two chunks, two threads).
+std::vector<std::thread::id> chunk_threads() {
+  std::vector<std::thread::id> ids(2);
+  parallel_for(2, 1, [&](Index b, Index e) {
+    for (Index i = b; i < e; ++i) ids[static_cast<size_t>(i)] = std::this_thread::get_id();
+  });
+  return ids;
+}
+
+TEST(RunBoth, RunsBothBesideEachOtherOrInTurn) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // past any contention window
+  set_num_threads(2);
+  std::thread::id first_on;
+  std::thread::id second_on;
+  run_both([&] { first_on = std::this_thread::get_id(); },
+           [&] { second_on = std::this_thread::get_id(); });
+  EXPECT_EQ(first_on, std::this_thread::get_id());  // the caller runs the first
+  EXPECT_NE(second_on, std::this_thread::get_id());  // a worker the second
+  set_num_threads(1);
+  std::vector<int> order;
+  run_both([&] { order.push_back(1); }, [&] { order.push_back(2); });
+  EXPECT_EQ(order, (std::vector<int>{1, 2}));
+  set_num_threads(2);
+  EXPECT_THROW(run_both([] { throw std::runtime_error("first"); }, [] {}), std::runtime_error);
+  EXPECT_THROW(run_both([] {}, [] { throw std::out_of_range("second"); }), std::out_of_range);
+  set_num_threads(0);
+}
+
+// A loop inside a task runs on its own thread, and is not taken for a second caller: the
+// next loop still gets the pool.
+TEST(RunBoth, ALoopInsideATaskLeavesThePoolToTheNextLoop) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  set_num_threads(2);
+  std::vector<std::thread::id> inner;
+  run_both([&] { inner = chunk_threads(); }, [] {});
+  EXPECT_EQ(inner[0], inner[1]);
+  const std::vector<std::thread::id> after = chunk_threads();
+  EXPECT_NE(after[0], after[1]);
+  set_num_threads(0);
 }
 
 }  // namespace

@@ -159,4 +159,9 @@ AStarResult plan_astar(OccupancyView occupancy, FieldView potential, const Cell&
                        const Cell& goal, const AStarParams& params = {},
                        const Heuristic& heuristic = Heuristic::grid_distance());
 
+/// plan_astar with its metrics (when params.compute_metrics) computed on first read, from the map kept as bits beside the search.
+AStarResult plan_astar_metrics_on_read(OccupancyView occupancy, FieldView potential, const Cell& start,
+                                       const Cell& goal, const AStarParams& params = {},
+                                       const Heuristic& heuristic = Heuristic::grid_distance());
+
 }  // namespace hapf

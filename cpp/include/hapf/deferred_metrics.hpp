@@ -22,6 +22,10 @@ class OccupancyBits {
   explicit OccupancyBits(OccupancyView occupancy);
   /// The grid back as bytes, 1 for an occupied cell and 0 for a free one.
   OccupancyArray unpack() const;
+  /// Rows of the grid.
+  Index rows() const { return rows_; }
+  /// Columns of the grid.
+  Index cols() const { return cols_; }
 
  private:
   Index rows_;
@@ -38,6 +42,10 @@ class DeferredMetrics {
 
   /// Metrics of `path` on `occupancy` (kept now, as bits) and `potential` (sampled at the points now): path_metrics with the distance transform of the copy.
   static std::shared_ptr<DeferredMetrics> of_path(const PathArray& path, OccupancyView occupancy,
+                                                  FieldView potential);
+  /// The same from a map already kept as bits (`potential` must have its shape).
+  static std::shared_ptr<DeferredMetrics> of_path(const PathArray& path,
+                                                  std::shared_ptr<const OccupancyBits> occupancy,
                                                   FieldView potential);
 
   /// The metrics: computed on the first call, then kept.
