@@ -3,7 +3,8 @@
     make bench            (or: .venv/bin/python benchmarks/bench_peers.py [--scales 1 2 4 8])
 
 Every contestant of a task runs in turn within each repeat (alternating, so that load
-and frequency changes hit all alike), and the table reports medians and the ratio of
+and frequency changes hit all alike, in an order shuffled every repeat, so that none
+always runs after the same one), and the table reports medians and the ratio of
 hapf's median to each peer's. The problem is the paper's map 1 at scales x1 to x8
 (nearest-neighbour upscaling, start and goal scaled, the Table 2 distance mapping and
 attractive gain scaled with the map), so every scale is the same problem.
@@ -30,6 +31,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import random
 import statistics
 import subprocess
 import sys
@@ -89,12 +91,19 @@ def alternate(tasks: dict[str, Callable[[], Any]], repeats: int) -> dict[str, fl
 
     Each callable runs once untimed first, so that no contestant's median carries the
     one-off costs of a first call (thread pools started, buffers allocated, caches cold).
+    The order is shuffled in every repeat (seeded): in a fixed order each callable always
+    follows the same one, and the one after a peer finds its data evicted from the cache
+    (on map 1 at x1, 50 to 70 us of a 0.5 ms A* query, whichever hapf call it was).
     """
     for fn in tasks.values():
         fn()
     times: dict[str, list[float]] = {name: [] for name in tasks}
+    order = list(tasks)
+    shuffle = random.Random(15).shuffle
     for _ in range(repeats):
-        for name, fn in tasks.items():
+        shuffle(order)
+        for name in order:
+            fn = tasks[name]
             t0 = time.perf_counter()
             fn()
             times[name].append(time.perf_counter() - t0)
