@@ -57,22 +57,23 @@ inline bool before(const OpenEntry& a, const OpenEntry& b) {
 #endif
 }
 
-/// A 4-ary min-heap of entries, for any order of pushes.
+/// A 4-ary min-heap of Items under `before`, for any order of pushes.
 /// Why 4-ary: half the levels of a binary heap, and the four children of a node lie side
-/// by side (64 bytes), so a pop's sift-down reads few cache lines per level.
-class FourAryHeap {
+/// by side (64 bytes of entries), so a pop's sift-down reads few cache lines per level.
+template <typename Item>
+class QuaternaryHeap {
  public:
-  /// True if no entry is held.
+  /// True if no item is held.
   bool empty() const { return items_.empty(); }
-  /// Entries held.
+  /// Items held.
   std::size_t size() const { return items_.size(); }
-  /// Reserves room for n entries.
+  /// Reserves room for n items.
   void reserve(std::size_t n) { items_.reserve(n); }
-  /// Removes every entry, keeping the storage for the next search.
+  /// Removes every item, keeping the storage for the next search.
   void clear() { items_.clear(); }
 
-  /// Adds an entry.
-  void push(OpenEntry e) {
+  /// Adds an item.
+  void push(Item e) {
     std::size_t hole = items_.size();
     items_.emplace_back();
     while (hole > 0) {
@@ -84,14 +85,14 @@ class FourAryHeap {
     store(items_[hole], e);
   }
 
-  /// Removes and returns the first entry; the heap must not be empty.
-  OpenEntry pop() {
-    const OpenEntry top = items_.front();
-    const OpenEntry last = items_.back();
+  /// Removes and returns the first item; the heap must not be empty.
+  Item pop() {
+    const Item top = items_.front();
+    const Item last = items_.back();
     items_.pop_back();
     const std::size_t n = items_.size();
     if (n == 0) return top;
-    // Sift the hole left at the root down, then drop the last entry into it.
+    // Sift the hole left at the root down, then drop the last item into it.
     std::size_t hole = 0;
     for (;;) {
       const std::size_t first = 4 * hole + 1;
@@ -108,16 +109,24 @@ class FourAryHeap {
   }
 
  private:
-  std::vector<OpenEntry> items_;
+  static bool before(std::uint64_t a, std::uint64_t b) { return a < b; }
+  static bool before(const OpenEntry& a, const OpenEntry& b) { return hapf::before(a, b); }
+  static void store(std::uint64_t& slot, std::uint64_t e) { slot = e; }
+  static void store(OpenEntry& slot, const OpenEntry& e) { hapf::store(slot, e); }
+
+  std::vector<Item> items_;
 };
+
+/// The open list of a search in any order of f (weighted A*): a 4-ary heap of entries.
+using FourAryHeap = QuaternaryHeap<OpenEntry>;
 
 /// A radix heap on the bits of f, for monotone use: no entry pushed has an f below the
 /// last popped one by more than a rounding (a consistent heuristic guarantees it).
 /// Bucket b > 0 holds the entries whose f first differs from the last popped f at bit
 /// b - 1, so a push is an append; a pop that finds the equal-f bucket empty moves the
 /// lowest non-empty bucket's entries down, each entry at most 64 times over its life
-/// and in practice a few. The equal-f bucket is a FourAryHeap on the tie key, so the pop
-/// order is FourAryHeap's.
+/// and in practice a few. The equal-f bucket is a 4-ary heap of the tie keys alone, so
+/// the pop order is FourAryHeap's.
 class RadixHeap {
  public:
   /// True if no entry is held.
@@ -143,7 +152,7 @@ class RadixHeap {
     e.f = std::max(e.f, last_);
     ++size_;
     if (e.f == last_) {
-      equal_.push(e);
+      equal_.push(e.tie);
     } else {
       put(e);
     }
@@ -161,7 +170,7 @@ class RadixHeap {
       last_ = lowest;
       for (const OpenEntry& e : from) {
         if (e.f == last_) {
-          equal_.push(e);
+          equal_.push(e.tie);
         } else {
           put(e);  // into a bucket below b
         }
@@ -169,7 +178,7 @@ class RadixHeap {
       from.clear();
     }
     --size_;
-    return equal_.pop();
+    return {equal_.pop(), last_};
   }
 
  private:
@@ -197,7 +206,9 @@ class RadixHeap {
 #endif
   }
 
-  FourAryHeap equal_;
+  // Why ties alone: every entry of the equal-f bucket has f = last_, so the tie orders
+  // it, in half the bytes and with one 64-bit compare instead of a 128-bit one.
+  QuaternaryHeap<std::uint64_t> equal_;
   std::vector<OpenEntry> buckets_[65];
   std::uint64_t nonempty_ = 0;  // bit b - 1 set: bucket b holds entries
   std::uint64_t last_ = 0;
