@@ -59,7 +59,7 @@ inline bool before(const OpenEntry& a, const OpenEntry& b) {
 
 /// A 4-ary min-heap of Items under `before`, for any order of pushes.
 /// Why 4-ary: half the levels of a binary heap, and the four children of a node lie side
-/// by side (64 bytes of OpenEntry, 32 of tie keys), so a sift-down reads one cache line a level.
+/// by side (64 bytes of OpenEntry, 32 of tie keys), so a sift-down reads one or two cache lines a level.
 template <typename Item>
 class QuaternaryHeap {
  public:
