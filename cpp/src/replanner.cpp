@@ -41,8 +41,7 @@ Replanner::Replanner(const DynamicMap& map, const Cell& goal, const FieldParams&
   }
   g_ = FieldArray::Constant(map.rows(), map.cols(), kInf);
   rhs_ = FieldArray::Constant(map.rows(), map.cols(), kInf);
-  key_.assign(static_cast<size_t>(map.rows() * map.cols()), Key{kInf, kInf});
-  queued_.assign(static_cast<size_t>(map.rows() * map.cols()), 0);
+  key_.assign(static_cast<size_t>(map.rows() * map.cols()), kNotQueued);
   version_ = map.version();
 }
 
@@ -77,80 +76,42 @@ void Replanner::update_vertex(Index id) {
     // check: a queued cell whose key did not change already has its entry.
     const auto i = static_cast<size_t>(id);
     const Key key = calculate_key<Forward>(id);
-    if (queued_[i] && key.k1 == key_[i].k1 && key.k2 == key_[i].k2) return;
+    if (key.k1 == key_[i].k1 && key.k2 == key_[i].k2) return;
+    queued_count_ += !queued(i);
     key_[i] = key;
-    queued_count_ += !queued_[i];
-    queued_[i] = 1;
-    heap_push({key, id});
+    heap_.push({key.k1, key.k2, id});
   } else {
-    queued_count_ -= queued_[static_cast<size_t>(id)];
-    queued_[static_cast<size_t>(id)] = 0;  // remove
+    dequeue(static_cast<size_t>(id));
   }
-}
-
-// The open list is a 4-ary min-heap under Later. Why not std::push_heap: with entries of
-// 24 bytes and heaps of 10^5 and more, half the depth halves the cache misses of a pop,
-// which was a quarter of a repair's time.
-void Replanner::heap_push(const Entry& entry) {
-  size_t i = heap_.size();
-  heap_.push_back(entry);
-  while (i > 0) {
-    const size_t parent = (i - 1) / 4;
-    if (!Later{}(heap_[parent], entry)) break;
-    heap_[i] = heap_[parent];
-    i = parent;
-  }
-  heap_[i] = entry;
-}
-
-void Replanner::heap_pop() {
-  const Entry last = heap_.back();
-  heap_.pop_back();
-  const size_t n = heap_.size();
-  if (n == 0) return;
-  size_t i = 0;
-  for (;;) {
-    const size_t child = 4 * i + 1;
-    if (child >= n) break;
-    size_t best = child;
-    const size_t end = std::min(child + 4, n);
-    for (size_t c = child + 1; c < end; ++c) {
-      if (Later{}(heap_[best], heap_[c])) best = c;
-    }
-    if (!Later{}(last, heap_[best])) break;
-    heap_[i] = heap_[best];
-    i = best;
-  }
-  heap_[i] = last;
 }
 
 void Replanner::compact_heap() {
   std::vector<Entry> live;
   live.reserve(static_cast<size_t>(queued_count_));
-  for (const Entry& e : heap_) {
+  heap_.for_each([&](const Entry& e) {
     const auto i = static_cast<size_t>(e.id);
-    if (queued_[i] == 1 && e.key.k1 == key_[i].k1 && e.key.k2 == key_[i].k2) {
+    if (e.k1 == key_[i].k1 && e.k2 == key_[i].k2) {
       live.push_back(e);
-      queued_[i] = 2;  // taken: a duplicate entry of the same key is dropped
+      key_[i].k2 = -1.0;  // taken: a duplicate entry of the same key is dropped
     }
-  }
-  for (const Entry& e : live) queued_[static_cast<size_t>(e.id)] = 1;
+  });
+  for (const Entry& e : live) key_[static_cast<size_t>(e.id)].k2 = e.k2;
   heap_.clear();
-  for (const Entry& e : live) heap_push(e);
+  for (const Entry& e : live) heap_.push(e);
 }
 
 bool Replanner::top(Entry& entry) {
   // Why the rebuild: lazy deletion leaves stale entries, and every push and pop pays for
-  // them; a heap mostly stale is rebuilt from its live entries (linear in the heap).
+  // them; an open list mostly stale is rebuilt from its live entries (linear in its size).
   if (heap_.size() > 4 * static_cast<size_t>(queued_count_) + 1024) compact_heap();
   while (!heap_.empty()) {
-    const Entry& front = heap_.front();
+    const Entry front = heap_.top();
     const auto i = static_cast<size_t>(front.id);
-    if (queued_[i] && front.key.k1 == key_[i].k1 && front.key.k2 == key_[i].k2) {
+    if (front.k1 == key_[i].k1 && front.k2 == key_[i].k2) {  // never true of a cell not queued
       entry = front;
       return true;
     }
-    heap_pop();
+    heap_.pop();
   }
   return false;
 }
@@ -159,7 +120,7 @@ template <bool Forward>
 void Replanner::reset(Index start) {
   g_.setConstant(kInf);
   rhs_.setConstant(kInf);
-  std::fill(queued_.begin(), queued_.end(), 0);
+  std::fill(key_.begin(), key_.end(), kNotQueued);
   queued_count_ = 0;
   heap_.clear();
   km_ = 0.0;
@@ -236,18 +197,17 @@ Replanner::SearchEnd Replanner::compute_shortest_path(std::int64_t& expansions, 
   const auto edge = [&](Index u, Index s, int k) {
     return Forward ? cost<Model>(u, s, kMoves[k].length) : cost<Model>(s, u, kMoves[k].length);
   };
-  while (top(entry) && (before_target(entry.key) || rhs[target] != g[target])) {
+  while (top(entry) && (before_target(Key{entry.k1, entry.k2}) || rhs[target] != g[target])) {
     if (cap > 0 && expansions >= cap) return {std::nullopt, true};
     if (const auto spent = budget.exhausted(expansions)) return {spent, false};
     ++expansions;
     const Index u = entry.id;
     const Key k_new = calculate_key<Forward>(u);
-    if (less(entry.key, k_new)) {  // the key was stale (k_m grew): requeue
+    if (less(Key{entry.k1, entry.k2}, k_new)) {  // the key was stale (k_m grew): requeue
       update_vertex<Forward>(u);
       continue;
     }
-    queued_count_ -= queued_[static_cast<size_t>(u)];
-    queued_[static_cast<size_t>(u)] = 0;
+    dequeue(static_cast<size_t>(u));
     if (g[u] > rhs[u]) {
       // Overconsistent: settle g, and offer it to every neighbour it can lead to.
       g[u] = rhs[u];

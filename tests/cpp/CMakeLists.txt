@@ -16,6 +16,7 @@ add_executable(hapf_tests
   test_apf_planner.cpp
   test_astar.cpp
   test_open_list.cpp
+  test_lpa_queue.cpp
   test_hybrid.cpp
   test_parallel.cpp
   test_memory.cpp

@@ -57,10 +57,26 @@ inline bool before(const OpenEntry& a, const OpenEntry& b) {
 #endif
 }
 
-/// A 4-ary min-heap of Items under `before`, for any order of pushes.
+/// The order of the open lists' items: OpenEntry by its key, a bare tie key as a number.
+struct OpenOrder {
+  /// True if `a` pops before `b`.
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const { return before(a, b); }
+  /// True if `a` pops before `b`.
+  bool operator()(std::uint64_t a, std::uint64_t b) const { return a < b; }
+};
+
+/// Writes `e` into `slot` (an OpenEntry is written word by word, as store says why).
+template <typename Item>
+void store_item(Item& slot, const Item& e) {
+  slot = e;
+}
+/// Writes `e` into `slot` one word at a time.
+inline void store_item(OpenEntry& slot, const OpenEntry& e) { store(slot, e); }
+
+/// A 4-ary min-heap of Items under Order (a functor: true if its first argument pops first), for any order of pushes.
 /// Why 4-ary: half the levels of a binary heap, and the four children of a node lie side
 /// by side (64 bytes of OpenEntry, 32 of tie keys), so a sift-down reads one or two cache lines a level.
-template <typename Item>
+template <typename Item, typename Order = OpenOrder>
 class QuaternaryHeap {
  public:
   /// True if no item is held.
@@ -71,6 +87,10 @@ class QuaternaryHeap {
   void reserve(std::size_t n) { items_.reserve(n); }
   /// Removes every item, keeping the storage for the next search.
   void clear() { items_.clear(); }
+  /// The first item; the heap must not be empty.
+  const Item& top() const { return items_.front(); }
+  /// The items, in heap order (not sorted).
+  const std::vector<Item>& items() const { return items_; }
 
   /// Adds an item.
   void push(Item e) {
@@ -78,11 +98,11 @@ class QuaternaryHeap {
     items_.emplace_back();
     while (hole > 0) {
       const std::size_t parent = (hole - 1) / 4;
-      if (!before(e, items_[parent])) break;
+      if (!Order{}(e, items_[parent])) break;
       items_[hole] = items_[parent];
       hole = parent;
     }
-    store(items_[hole], e);
+    store_item(items_[hole], e);
   }
 
   /// Removes and returns the first item; the heap must not be empty.
@@ -99,8 +119,8 @@ class QuaternaryHeap {
       if (first >= n) break;
       std::size_t best = first;
       const std::size_t end = std::min(first + 4, n);
-      for (std::size_t c = first + 1; c < end; ++c) best = before(items_[c], items_[best]) ? c : best;
-      if (!before(items_[best], last)) break;
+      for (std::size_t c = first + 1; c < end; ++c) best = Order{}(items_[c], items_[best]) ? c : best;
+      if (!Order{}(items_[best], last)) break;
       items_[hole] = items_[best];
       hole = best;
     }
@@ -109,24 +129,108 @@ class QuaternaryHeap {
   }
 
  private:
-  static bool before(std::uint64_t a, std::uint64_t b) { return a < b; }
-  static bool before(const OpenEntry& a, const OpenEntry& b) { return hapf::before(a, b); }
-  static void store(std::uint64_t& slot, std::uint64_t e) { slot = e; }
-  static void store(OpenEntry& slot, const OpenEntry& e) { hapf::store(slot, e); }
-
   std::vector<Item> items_;
 };
 
 /// The open list of a search in any order of f (weighted A*): a 4-ary heap of entries.
 using FourAryHeap = QuaternaryHeap<OpenEntry>;
 
+/// The number of leading zero bits of x != 0.
+inline int count_leading_zeros(std::uint64_t x) {  // x != 0
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_clzll(x);
+#else
+  int n = 0;
+  for (std::uint64_t bit = std::uint64_t{1} << 63; !(x & bit); bit >>= 1) ++n;
+  return n;
+#endif
+}
+/// The number of trailing zero bits of x != 0.
+inline int count_trailing_zeros(std::uint64_t x) {  // x != 0
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctzll(x);
+#else
+  int n = 0;
+  for (std::uint64_t bit = 1; !(x & bit); bit <<= 1) ++n;
+  return n;
+#endif
+}
+
+/// The buckets of a radix heap on 64-bit keys (KeyOf{}(item)): bucket b > 0 holds the items whose key first differs from the heap's last key at bit b - 1.
+/// A push is an append; a refill moves the lowest non-empty bucket's items down, each
+/// item at most 64 times over its life and in practice a few.
+template <typename Item, typename KeyOf>
+class RadixBuckets {
+ public:
+  /// True if every bucket is empty.
+  bool empty() const { return nonempty_ == 0; }
+  /// Removes every item, keeping the storage.
+  void clear() {
+    for (std::vector<Item>& bucket : buckets_) bucket.clear();
+    nonempty_ = 0;
+  }
+
+  /// Adds an item whose key differs from `last`.
+  void put(const Item& e, std::uint64_t last) {
+    const auto b = static_cast<std::size_t>(64 - count_leading_zeros(KeyOf{}(e) ^ last));
+    store_item(buckets_[b].emplace_back(), e);
+    nonempty_ |= std::uint64_t{1} << (b - 1);
+  }
+
+  /// Empties the lowest non-empty bucket (there must be one): `last` becomes its smallest key, its items with that key go to equal(item), the others back into lower buckets.
+  template <typename Equal>
+  void refill(std::uint64_t& last, Equal&& equal) {
+    const std::size_t b = static_cast<std::size_t>(count_trailing_zeros(nonempty_)) + 1;
+    nonempty_ &= nonempty_ - 1;
+    std::vector<Item>& from = buckets_[b];
+    std::uint64_t lowest = KeyOf{}(from.front());
+    for (const Item& e : from) lowest = std::min(lowest, KeyOf{}(e));
+    last = lowest;
+    for (const Item& e : from) {
+      if (KeyOf{}(e) == last) {
+        equal(e);
+      } else {
+        put(e, last);  // into a bucket below b
+      }
+    }
+    from.clear();
+  }
+
+  /// Lowers the last key from `last` to `lower`: the items that then belong elsewhere (buckets 1..m, m the highest bit where the two differ) move to bucket m + 1, beside equal_items (the items whose key was `last`).
+  /// Why nothing else moves: an item that differed from `last` above bit m differs from
+  /// `lower` there too (they agree above m), so it keeps its bucket; one that differed
+  /// first below m, or not at all, first differs from `lower` at bit m. Bucket m + 1 was
+  /// empty: an item first differing from `last` at bit m, where `last` has the 1, would
+  /// lie below it.
+  void lower(std::uint64_t last, std::uint64_t lower, const std::vector<Item>& equal_items) {
+    const auto m = static_cast<std::size_t>(63 - count_leading_zeros(last ^ lower));
+    std::vector<Item>& up = buckets_[m + 1];
+    up.insert(up.end(), equal_items.begin(), equal_items.end());
+    for (std::size_t b = 1; b <= m; ++b) {
+      up.insert(up.end(), buckets_[b].begin(), buckets_[b].end());
+      buckets_[b].clear();
+    }
+    nonempty_ &= ~((std::uint64_t{1} << m) - 1);  // buckets 1..m are empty now
+    if (!up.empty()) nonempty_ |= std::uint64_t{1} << m;
+  }
+
+  /// Calls visit(item) for every item held.
+  template <typename Visit>
+  void for_each(Visit&& visit) const {
+    for (const std::vector<Item>& bucket : buckets_) {
+      for (const Item& e : bucket) visit(e);
+    }
+  }
+
+ private:
+  std::vector<Item> buckets_[65];
+  std::uint64_t nonempty_ = 0;  // bit b - 1 set: bucket b holds items
+};
+
 /// A radix heap on the bits of f, for monotone use: no entry pushed has an f below the
 /// last popped one by more than a rounding (a consistent heuristic guarantees it).
-/// Bucket b > 0 holds the entries whose f first differs from the last popped f at bit
-/// b - 1, so a push is an append; a pop that finds the equal-f bucket empty moves the
-/// lowest non-empty bucket's entries down, each entry at most 64 times over its life
-/// and in practice a few. The equal-f bucket is a 4-ary heap of the tie keys alone, so
-/// the pop order is FourAryHeap's.
+/// The equal-f bucket is a 4-ary heap of the tie keys alone, so the pop order is
+/// FourAryHeap's; the others are RadixBuckets on f.
 class RadixHeap {
  public:
   /// True if no entry is held.
@@ -138,8 +242,7 @@ class RadixHeap {
   /// Removes every entry, keeping the buckets' storage for the next search.
   void clear() {
     equal_.clear();
-    for (std::vector<OpenEntry>& bucket : buckets_) bucket.clear();
-    nonempty_ = 0;
+    buckets_.clear();
     last_ = 0;
     size_ = 0;
   }
@@ -154,63 +257,25 @@ class RadixHeap {
     if (e.f == last_) {
       equal_.push(e.tie);
     } else {
-      put(e);
+      buckets_.put(e, last_);
     }
   }
 
   /// Removes and returns the first entry; the heap must not be empty.
   OpenEntry pop() {
-    if (equal_.empty()) {
-      // The lowest non-empty bucket, from the bit mask of non-empty ones.
-      const std::size_t b = static_cast<std::size_t>(count_trailing_zeros(nonempty_)) + 1;
-      nonempty_ &= nonempty_ - 1;
-      std::vector<OpenEntry>& from = buckets_[b];
-      std::uint64_t lowest = from.front().f;
-      for (const OpenEntry& e : from) lowest = std::min(lowest, e.f);
-      last_ = lowest;
-      for (const OpenEntry& e : from) {
-        if (e.f == last_) {
-          equal_.push(e.tie);
-        } else {
-          put(e);  // into a bucket below b
-        }
-      }
-      from.clear();
-    }
+    if (equal_.empty()) buckets_.refill(last_, [this](const OpenEntry& e) { equal_.push(e.tie); });
     --size_;
     return {equal_.pop(), last_};
   }
 
  private:
-  void put(OpenEntry e) {
-    const auto b = static_cast<std::size_t>(64 - count_leading_zeros(e.f ^ last_));
-    store(buckets_[b].emplace_back(), e);
-    nonempty_ |= std::uint64_t{1} << (b - 1);
-  }
-  static int count_leading_zeros(std::uint64_t x) {  // x != 0
-#if defined(__GNUC__) || defined(__clang__)
-    return __builtin_clzll(x);
-#else
-    int n = 0;
-    for (std::uint64_t bit = std::uint64_t{1} << 63; !(x & bit); bit >>= 1) ++n;
-    return n;
-#endif
-  }
-  static int count_trailing_zeros(std::uint64_t x) {  // x != 0
-#if defined(__GNUC__) || defined(__clang__)
-    return __builtin_ctzll(x);
-#else
-    int n = 0;
-    for (std::uint64_t bit = 1; !(x & bit); bit <<= 1) ++n;
-    return n;
-#endif
-  }
-
+  struct KeyOfF {
+    std::uint64_t operator()(const OpenEntry& e) const { return e.f; }
+  };
   // Why ties alone: every entry of the equal-f bucket has f = last_, so the tie orders
   // it, in half the bytes and with one 64-bit compare instead of a 128-bit one.
   QuaternaryHeap<std::uint64_t> equal_;
-  std::vector<OpenEntry> buckets_[65];
-  std::uint64_t nonempty_ = 0;  // bit b - 1 set: bucket b holds entries
+  RadixBuckets<OpenEntry, KeyOfF> buckets_;
   std::uint64_t last_ = 0;
   std::size_t size_ = 0;
 };

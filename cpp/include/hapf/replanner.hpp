@@ -49,6 +49,7 @@
 #include "hapf/dynamic_fields.hpp"
 #include "hapf/dynamic_map.hpp"
 #include "hapf/heuristics.hpp"
+#include "hapf/lpa_queue.hpp"
 #include "hapf/hybrid.hpp"
 
 #include <cstdint>
@@ -82,8 +83,8 @@ struct EnumNames<ReplanSearch> {
 /// An incremental search on a DynamicMap's potential for one goal; the map must outlive it. Not thread-safe.
 class Replanner {
  public:
-  /// Bytes per cell it keeps: g, rhs, the queued key (8 each x 4), a flag, and the fields (16).
-  static constexpr double kBytesPerCell = 49.0;
+  /// Bytes per cell it keeps: g, rhs, the queued key (8 each x 4) and the fields (16).
+  static constexpr double kBytesPerCell = 48.0;
 
   /// A replanner to `goal` on `map` with the hybrid's field and search parameters; throws on bad parameters, a goal off the grid or heuristic_weight != 1.
   Replanner(const DynamicMap& map, const Cell& goal,
@@ -111,19 +112,9 @@ class Replanner {
     double k1;
     double k2;
   };
-  struct Entry {
-    Key key;
-    Index id;
-  };
-  struct Later {
-    // A min-heap on the key, then the cell index, so that the order is deterministic.
-    // Inline: the heap calls it at every level of every push and pop.
-    bool operator()(const Entry& a, const Entry& b) const {
-      if (a.key.k1 != b.key.k1) return a.key.k1 > b.key.k1;
-      if (a.key.k2 != b.key.k2) return a.key.k2 > b.key.k2;
-      return a.id > b.id;
-    }
-  };
+  // The open list orders entries by the key, then the cell index, so that the order is
+  // deterministic (lpa_queue.hpp).
+  using Entry = LpaQueue::Entry;
 
   template <bool Forward, CostModel Model>
   ReplanResult plan_with(const Cell& start);
@@ -148,8 +139,6 @@ class Replanner {
   void reset(Index start);
   bool top(Entry& entry);
   void compact_heap();
-  void heap_push(const Entry& entry);
-  void heap_pop();
 
   const DynamicMap& map_;
   Cell goal_;
@@ -159,9 +148,17 @@ class Replanner {
   FieldArray g_;
   FieldArray rhs_;
   std::vector<Key> key_;
-  std::vector<std::uint8_t> queued_;
-  std::vector<Entry> heap_;
-  std::int64_t queued_count_ = 0;  // cells with queued_ set: the heap's live entries
+  LpaQueue heap_;
+  std::int64_t queued_count_ = 0;  // queued cells: the open list's live entries
+  // key_[i] is the key of cell i's live entry, kNotQueued (k1 < 0) when it has none.
+  // Why no flag array beside it: a pop's staleness test then reads one array, not two,
+  // and on a large map each was a cache miss (a quarter of a repair's samples in perf).
+  static constexpr Key kNotQueued{-1.0, -1.0};
+  bool queued(size_t i) const { return key_[i].k1 >= 0.0; }
+  void dequeue(size_t i) {
+    queued_count_ -= queued(i);
+    key_[i] = kNotQueued;
+  }
   double km_ = 0.0;
   ReplanSearch search_;
   BoundHeuristic toward_goal_;  // LPA*'s h: plan_astar's, to the goal
