@@ -306,8 +306,8 @@ AStarResult plan_astar_metrics_on_read(OccupancyView occupancy, FieldView potent
   // read of the whole map (7% of a query on map 1 at x4), while the search reads a part
   // of it on one core. A free pool thread packs it meanwhile; a busy pool packs it after.
   // Packed for a query that finds no path too: by then it is done, or nearly.
-  // Why only on large maps: waking a worker costs tens of microseconds here, more than
-  // packing a small map (15 us on map 1 at x1, where the worker made a query 40 us slower).
+  // Why only on large maps: waking a worker costs more than packing a small map. On map 1
+  // at x1, the metrics cost 38-43 us a query packed beside the search, 17-20 us after it.
   AStarResult result;
   std::shared_ptr<const OccupancyBits> bits;
   const auto search = [&] { result = plan_astar(occupancy, potential, start, goal, search_params, heuristic); };

@@ -3,11 +3,11 @@
 #include "hapf/distance_transform.hpp"
 
 #include <cstring>
+#include <stdexcept>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#include <stdexcept>
 
 namespace hapf {
 
@@ -18,9 +18,9 @@ std::shared_ptr<DeferredMetrics> DeferredMetrics::of_path(const PathArray& path,
   }
   // Why keep the occupancy and only the potential's samples: the caller's arrays may
   // change before the metrics are read, and the map is 1 byte a cell where the potential
-  // is 8. Why as bits: a byte copy of the map was most of what deferring cost (the
-  // allocation faults in its pages, a map's worth of writes); bits are an eighth of that
-  // and the read of the map is the same. The transform unpacks them when first asked.
+  // is 8. Why as bits: an eighth of a byte copy's memory and writes, and at x4 no
+  // map-sized allocation whose pages fault in; the read of the map is the same. The
+  // transform unpacks them when first asked.
   return of_path(path, std::make_shared<const OccupancyBits>(occupancy), potential);
 }
 

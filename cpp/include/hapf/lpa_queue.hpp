@@ -6,14 +6,16 @@
 // 37(2):213-223, 1990.
 //
 // Why a radix heap: a repair at x8 holds about 10^5 live entries and as many stale ones,
-// and the pops of a 4-ary heap over them, nine levels deep in memory no cache held, were
-// a quarter of a replan's time (perf on BM_UpdateAndReplan/8/0). Within one
+// and the pops of a 4-ary heap over them, nine levels deep, were a quarter of the
+// samples of a replan benchmark (perf on BM_UpdateAndReplan/8/0). Within one
 // ComputeShortestPath the keys LPA* expands never decrease (Koenig, Likhachev & Furcy),
-// so nearly every push is at or above the last popped k1 and costs an append.
+// so nearly every push there is at or above the last popped k1 and costs an append.
 // Why a second heap: pushes below the last popped k1 happen too (an update lowers keys
 // before the repair runs), and a radix heap cannot take them. They go to a 4-ary heap
 // that is popped first; each of its entries lies below every radix entry, so the order is
-// exactly (k1, k2, cell) for any sequence of pushes, with no rounding clamp.
+// exactly (k1, k2, cell) for any sequence of pushes, with no rounding clamp. Once it holds
+// 64 entries they move into the buckets: the last key is lowered to their smallest, which
+// moves only the buckets near it (RadixBuckets::lower).
 #pragma once
 
 #include "hapf/grid.hpp"
