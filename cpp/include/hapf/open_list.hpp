@@ -41,7 +41,8 @@ inline OpenEntry open_entry(double f, double g, std::uint32_t cell) {
 // through a const reference spilled it to the stack and reloaded it as one 16-byte word,
 // a load that the two 8-byte stores before it cannot forward. perf annotate put a quarter
 // of an A* search's samples (map 1 at x4) just after those reloads; written word by word,
-// BM_AStarOneShot/4 went from 12.1-12.5 ms to 11.5-12.1 ms (binaries alternating).
+// BM_AStarOneShot/4 took 11.6-12.9 ms against 12.1-12.4 ms (and one 15.7) before, in
+// four rounds with the binaries alternating.
 inline void store(OpenEntry& slot, const OpenEntry& e) {
   slot.tie = e.tie;
   slot.f = e.f;
