@@ -13,9 +13,6 @@ namespace hapf {
 
 std::shared_ptr<DeferredMetrics> DeferredMetrics::of_path(const PathArray& path, OccupancyView occupancy,
                                                           FieldView potential) {
-  if (occupancy.rows() != potential.rows() || occupancy.cols() != potential.cols()) {
-    throw std::invalid_argument("DeferredMetrics: occupancy and potential shapes differ");
-  }
   // Why keep the occupancy and only the potential's samples: the caller's arrays may
   // change before the metrics are read, and the map is 1 byte a cell where the potential
   // is 8. Why as bits: an eighth of a byte copy's memory and writes, and at x4 no

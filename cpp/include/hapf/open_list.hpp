@@ -36,18 +36,6 @@ inline OpenEntry open_entry(double f, double g, std::uint32_t cell) {
   return {(static_cast<std::uint64_t>(~g_bits) << 32) | cell, f_bits};
 }
 
-/// Writes `e` into `slot` one word at a time.
-// Why not a copy of the struct: the entry is built in two registers, and copying it
-// through a const reference spilled it to the stack and reloaded it as one 16-byte word,
-// a load that the two 8-byte stores before it cannot forward. perf annotate put a quarter
-// of an A* search's samples (map 1 at x4) just after those reloads; written word by word,
-// BM_AStarOneShot/4 took 11.6-12.9 ms against 12.1-12.4 ms (and one 15.7) before, in
-// four rounds with the binaries alternating.
-inline void store(OpenEntry& slot, const OpenEntry& e) {
-  slot.tie = e.tie;
-  slot.f = e.f;
-}
-
 /// True if `a` pops before `b`.
 inline bool before(const OpenEntry& a, const OpenEntry& b) {
 #if defined(__SIZEOF_INT128__)
@@ -66,13 +54,22 @@ struct OpenOrder {
   bool operator()(std::uint64_t a, std::uint64_t b) const { return a < b; }
 };
 
-/// Writes `e` into `slot` (an OpenEntry is written word by word, as store says why).
+/// Writes `e` into `slot`.
 template <typename Item>
 void store_item(Item& slot, const Item& e) {
   slot = e;
 }
 /// Writes `e` into `slot` one word at a time.
-inline void store_item(OpenEntry& slot, const OpenEntry& e) { store(slot, e); }
+// Why not a copy of the struct: the entry is built in two registers, and copying it
+// through a const reference spilled it to the stack and reloaded it as one 16-byte word,
+// a load that the two 8-byte stores before it cannot forward. perf annotate put a quarter
+// of an A* search's samples (map 1 at x4) just after those reloads; written word by word,
+// BM_AStarOneShot/4 took 11.6-12.9 ms against 12.1-12.4 ms (and one 15.7) before, in
+// four rounds with the binaries alternating.
+inline void store_item(OpenEntry& slot, const OpenEntry& e) {
+  slot.tie = e.tie;
+  slot.f = e.f;
+}
 
 /// A 4-ary min-heap of Items under Order (a functor: true if its first argument pops first), for any order of pushes.
 /// Why 4-ary: half the levels of a binary heap, and the four children of a node lie side
