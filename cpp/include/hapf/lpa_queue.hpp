@@ -140,12 +140,12 @@ class LpaQueue {
   // Lowers last_ to the smallest entry below it and moves those entries into the
   // buckets (RadixBuckets::lower says why only the near buckets move).
   void rebase() {
-    const std::uint64_t lower = low_.top().k1;  // the smallest k1 below last_
+    const std::uint64_t new_last = low_.top().k1;  // the smallest k1 below last_
     moving_.clear();
     for (const Tie& t : equal_.items()) moving_.push_back({last_, t.k2, t.id});
     equal_.clear();
-    buckets_.lower(last_, lower, moving_);
-    last_ = lower;
+    buckets_.lower(last_, new_last, moving_);
+    last_ = new_last;
     for (const Item& e : low_.items()) {
       if (e.k1 == last_) {
         equal_.push({e.k2, e.id});

@@ -194,14 +194,14 @@ class RadixBuckets {
     from.clear();
   }
 
-  /// Lowers the last key from `last` to `lower`: the items that then belong elsewhere (buckets 1..m, m the highest bit where the two differ) move to bucket m + 1, beside equal_items (the items whose key was `last`).
+  /// Lowers the last key from `last` to `new_last`: the items that then belong elsewhere (buckets 1..m, m the highest bit where the two differ) move to bucket m + 1, beside equal_items (the items whose key was `last`).
   /// Why nothing else moves: an item that differed from `last` above bit m differs from
-  /// `lower` there too (they agree above m), so it keeps its bucket; one that differed
-  /// first below m, or not at all, first differs from `lower` at bit m. Bucket m + 1 was
+  /// `new_last` there too (they agree above m), so it keeps its bucket; one that differed
+  /// first below m, or not at all, first differs from `new_last` at bit m. Bucket m + 1 was
   /// empty: an item first differing from `last` at bit m, where `last` has the 1, would
   /// lie below it.
-  void lower(std::uint64_t last, std::uint64_t lower, const std::vector<Item>& equal_items) {
-    const auto m = static_cast<std::size_t>(63 - count_leading_zeros(last ^ lower));
+  void lower(std::uint64_t last, std::uint64_t new_last, const std::vector<Item>& equal_items) {
+    const auto m = static_cast<std::size_t>(63 - count_leading_zeros(last ^ new_last));
     std::vector<Item>& up = buckets_[m + 1];
     up.insert(up.end(), equal_items.begin(), equal_items.end());
     for (std::size_t b = 1; b <= m; ++b) {
