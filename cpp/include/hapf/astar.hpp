@@ -159,7 +159,7 @@ AStarResult plan_astar(OccupancyView occupancy, FieldView potential, const Cell&
                        const Cell& goal, const AStarParams& params = {},
                        const Heuristic& heuristic = Heuristic::grid_distance());
 
-/// plan_astar with its metrics (when params.compute_metrics) computed on first read, from the map kept as bits beside the search.
+/// plan_astar with its metrics (when params.compute_metrics) computed on first read, from the map kept as bits (packed beside the search on maps of 1 Mi cells or more, else after it).
 AStarResult plan_astar_metrics_on_read(OccupancyView occupancy, FieldView potential, const Cell& start,
                                        const Cell& goal, const AStarParams& params = {},
                                        const Heuristic& heuristic = Heuristic::grid_distance());

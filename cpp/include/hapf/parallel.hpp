@@ -15,7 +15,7 @@ int num_threads(Index work, Index grain);
 /// Calls body(begin, end) on disjoint chunks covering [0, n), on up to num_threads threads.
 void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>& body);
 
-/// Runs `first` on the calling thread and `second` beside it on a pool thread when one is free (else after `first`); returns when both are done, rethrowing the first error.
+/// Runs `first` on the calling thread and `second` beside it on a pool thread when one is free, else after `first` (not at all if `first` throws); returns when both are done, rethrowing first's error before second's.
 void run_both(const std::function<void()>& first, const std::function<void()>& second);
 
 }  // namespace hapf
