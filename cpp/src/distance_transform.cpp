@@ -13,6 +13,10 @@
 #include <string>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace hapf {
 namespace {
 
@@ -93,16 +97,50 @@ class RowEnvelope {
       for (Index q = 0; q < n; ++q) row[q] = kInf;
       return;
     }
-    // Step 2b: read the envelope off at every sample.
-    Index j = 0;
-    for (Index q = 0; q < n; ++q) {
-      while (z_[j + 1] < static_cast<double>(q)) ++j;
-      const double dq = static_cast<double>(q - v_[j]);
-      row[q] = std::sqrt(dq * dq + f_[j]);
+    // Step 2b: read the envelope off at every sample. Sample q belongs to the first
+    // parabola j with z_[j + 1] >= q, so parabola j covers the samples after the last
+    // one's up to floor(z_[j + 1]). Why by segments: the inner loop has no branch, and
+    // two samples share one packed square root (on map 1, 10 to 20% of the row pass).
+    Index q = 0;
+    for (Index j = 0; j <= k; ++j) {
+      const Index end = segment_end(z_[j + 1], n);
+      if (end <= q) continue;  // parabola j is lowest only between two samples
+      write_segment(row, q, end, static_cast<double>(v_[j]), f_[j]);
+      q = end;
     }
   }
 
  private:
+  // One past the last sample at or left of z, clamped to [0, n]: floor(z) + 1.
+  static Index segment_end(double z, Index n) {
+    if (!(z < static_cast<double>(n - 1))) return n;  // z = +inf included
+    if (z < 0.0) return 0;
+    return static_cast<Index>(z) + 1;  // z >= 0: truncation is floor
+  }
+
+  // row[q] = sqrt((q - v)^2 + f) for q in [begin, end), as the scalar loop computes it:
+  // q - v and its square are integers below 2^53, hence exact, so the packed lanes
+  // round exactly as the scalar code does.
+  static void write_segment(double* row, Index begin, Index end, double v, double f) {
+    Index q = begin;
+#if defined(__SSE2__)
+    if (end - q >= 2) {
+      const __m128d two = _mm_set1_pd(2.0);
+      const __m128d fv = _mm_set1_pd(f);
+      const double x0 = static_cast<double>(q) - v;
+      __m128d x = _mm_set_pd(x0 + 1.0, x0);
+      for (; q + 2 <= end; q += 2) {
+        _mm_storeu_pd(row + q, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(x, x), fv)));
+        x = _mm_add_pd(x, two);
+      }
+    }
+#endif
+    for (; q < end; ++q) {
+      const double dq = static_cast<double>(q) - v;
+      row[q] = std::sqrt(dq * dq + f);
+    }
+  }
+
   void push(Index k, Index q, double f, double a, double z) {
     v_[k] = static_cast<std::int32_t>(q);
     f_[k] = f;
