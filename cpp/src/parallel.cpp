@@ -53,7 +53,12 @@ class Pool {
   }
   static void after_fork_in_child() { current() = new Pool(); }  // the copy is leaked
 
-  bool try_run(int threads, Index n, const std::function<void(Index, Index)>& body) {
+  // Runs body over [0, n) in `pieces` chunks (at least `threads`): participant i (the
+  // caller is 0) runs chunk i, then each takes the next chunk not yet taken. Why more
+  // chunks than threads: the rows of a map differ in work (obstacles, open space), and
+  // with one chunk each the caller waited for the slower half (7% of the transform's
+  // samples at x8 in sched_yield). With `pieces` = threads every chunk has its thread.
+  bool try_run(int threads, Index n, Index pieces, const std::function<void(Index, Index)>& body) {
     std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
     if (!busy.owns_lock()) return false;
     ensure_workers(threads - 1);
@@ -62,7 +67,10 @@ class Pool {
     body_ = &body;
     errors_ = &errors;
     n_ = n;
-    chunk_ = (n + threads - 1) / threads;
+    chunk_ = (n + pieces - 1) / pieces;
+    pieces_ = (n + chunk_ - 1) / chunk_;
+    next_piece_.store(threads, std::memory_order_relaxed);
+    failed_.store(false, std::memory_order_relaxed);
     active_ = threads - 1;
     // Every worker checks in, an idle one at once: the next round cannot overlap this one.
     pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
@@ -71,11 +79,9 @@ class Pool {
       round_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
-    try {
+    {
       const InTask in_task;
-      body(0, std::min(n, chunk_));
-    } catch (...) {
-      errors[0] = std::current_exception();
+      run_pieces(0, errors[0]);
     }
     // The workers finish within microseconds of this thread: spin, then yield.
     for (int spins = 0; pending_.load(std::memory_order_acquire) != 0; ++spins) {
@@ -133,14 +139,24 @@ class Pool {
         pending_.fetch_sub(1, std::memory_order_acq_rel);
         continue;
       }
-      const Index begin = std::min(n_, id * chunk_);
-      const Index end = std::min(n_, begin + chunk_);
-      try {
-        if (begin < end) (*body_)(begin, end);
-      } catch (...) {
-        (*errors_)[static_cast<size_t>(id)] = std::current_exception();
-      }
+      run_pieces(id, (*errors_)[static_cast<size_t>(id)]);
       pending_.fetch_sub(1, std::memory_order_acq_rel);
+    }
+  }
+
+  // Participant `id`'s share of the round: its own chunk, then chunks taken in turn,
+  // until none is left or a chunk has thrown (its error goes to `error`).
+  void run_pieces(Index id, std::exception_ptr& error) {
+    try {
+      for (Index piece = id; piece < pieces_ && !failed_.load(std::memory_order_relaxed);
+           piece = next_piece_.fetch_add(1, std::memory_order_relaxed)) {
+        const Index begin = piece * chunk_;
+        const Index end = std::min(n_, begin + chunk_);
+        if (begin < end) (*body_)(begin, end);
+      }
+    } catch (...) {
+      error = std::current_exception();
+      failed_.store(true, std::memory_order_relaxed);
     }
   }
 
@@ -152,6 +168,9 @@ class Pool {
   std::vector<std::exception_ptr>* errors_ = nullptr;
   Index n_ = 0;
   Index chunk_ = 0;
+  Index pieces_ = 0;
+  std::atomic<Index> next_piece_{0};
+  std::atomic<bool> failed_{false};
   int active_ = 0;
   std::atomic<int> pending_{0};
   std::atomic<unsigned long> round_{0};
@@ -193,7 +212,9 @@ void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>&
     body(0, n);
     return;
   }
-  if (!Pool::instance().try_run(threads, n, body)) {
+  // Up to 4 chunks a thread, none below the grain.
+  const Index pieces = std::max<Index>(threads, std::min<Index>(Index{4} * threads, n / std::max<Index>(1, grain)));
+  if (!Pool::instance().try_run(threads, n, pieces, body)) {
     const auto window = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::milliseconds(20));
     g_contended_until.store(now_ticks() + window.count(), std::memory_order_relaxed);
@@ -202,8 +223,9 @@ void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>&
 }
 
 void run_both(const std::function<void()>& first, const std::function<void()>& second) {
-  // Two items of grain 1: the calling thread takes item 0 and a worker item 1, or the
-  // caller both, in order, when the pool is busy, contended or limited to one thread.
+  // Two items of grain 1, so two chunks: the calling thread takes item 0 and a worker
+  // item 1, or the caller both, in order, when the pool is busy, contended or limited to
+  // one thread.
   parallel_for(2, 1, [&](Index begin, Index end) {
     for (Index i = begin; i < end; ++i) (i == 0 ? first : second)();
   });
