@@ -34,15 +34,47 @@ set_target_properties(hapf_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(hapf_core PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
 
-# x86-64-v2 (SSE4.2: every x86-64 processor since about 2009) gives the grid passes packed
-# integer min/max and blends; plain x86-64 (SSE2) lacks them. HAPF_ARCH="" disables it.
+# The x86-64 instruction set: x86-64-v3 (AVX2 and FMA, x86 processors since about 2015)
+# when the machine that builds hapf runs it, else x86-64-v2 (SSE4.2, since about 2009).
+# Why: a source build runs where it is built, and the wider vectors make the field
+# assembly and the distance transform's read-out 15 to 30% faster (hapf_bench, alternating
+# runs). Plain x86-64 (SSE2) lacks even v2's packed integer min/max and blends.
+# -DHAPF_ARCH=x86-64-v2 builds a module for other machines; HAPF_ARCH="" leaves the
+# compiler's default.
+# Why PUBLIC: Eigen aligns and lays out its fixed-size types by the instruction set, so
+# every target that includes it beside hapf_core (tests, bindings, benchmarks) must be
+# compiled with the same -march; the tests crashed when only hapf_core was.
+# Why -ffp-contract=off: FMA would fuse a * b + c into one rounding where the code and
+# numpy round twice, and results must not depend on the machine (the EDT equals scipy's,
+# the fields numpy's, bit for bit).
 include(CheckCXXCompilerFlag)
+include(CheckCXXSourceRuns)
+target_compile_options(hapf_core PUBLIC $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set(HAPF_ARCH "x86-64-v2" CACHE STRING "-march for hapf_core on x86-64 (empty: compiler default)")
-  if(HAPF_ARCH)
-    check_cxx_compiler_flag("-march=${HAPF_ARCH}" HAPF_HAS_ARCH_FLAG)
-    if(HAPF_HAS_ARCH_FLAG)
-      target_compile_options(hapf_core PRIVATE "-march=${HAPF_ARCH}")
+  if(NOT DEFINED HAPF_ARCH)
+    # Every processor with AVX2, FMA and BMI1/2 also has v3's other parts (F16C, LZCNT,
+    # MOVBE); older clang cannot ask __builtin_cpu_supports for those.
+    check_cxx_source_runs([=[
+      int main() {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+               __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") ? 0 : 1;
+      }]=] HAPF_BUILD_HOST_HAS_V3)
+    if(HAPF_BUILD_HOST_HAS_V3)
+      set(_hapf_arch_default "x86-64-v3")
+    else()
+      set(_hapf_arch_default "x86-64-v2")
     endif()
   endif()
+  set(HAPF_ARCH "${_hapf_arch_default}" CACHE STRING
+      "-march for hapf and its consumers on x86-64 (empty: compiler default)")
+  if(HAPF_ARCH)
+    # One cached result per value, so that a changed HAPF_ARCH is checked afresh.
+    string(MAKE_C_IDENTIFIER "HAPF_HAS_MARCH_${HAPF_ARCH}" _hapf_arch_check)
+    check_cxx_compiler_flag("-march=${HAPF_ARCH}" ${_hapf_arch_check})
+    if(${_hapf_arch_check})
+      target_compile_options(hapf_core PUBLIC "-march=${HAPF_ARCH}")
+    endif()
+  endif()
+  message(STATUS "hapf: -march=${HAPF_ARCH}")
 endif()
