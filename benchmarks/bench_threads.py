@@ -6,8 +6,20 @@ For plan_hybrid, plan_astar (on the Table 2 total field) and distance_transform 
 paper's map 1 at x1 and x2 (as in bench_peers.py): the wall time of 16 calls (32 for the
 transform) on a pool of 1 thread and on a pool of 2, alternating, medians of 5 rounds.
 The ratio is the 1-thread time over the 2-thread time: 2.0 would be perfect scaling.
-hapf's own thread pool is left at its default (one thread per core). Writes
-benchmarks/results/threads.md and threads.json.
+hapf's own thread pool is left at its default (one thread per core): that is issue 15's
+figure.
+
+The same rounds also run with ``set_num_threads(1)`` (every call on its caller's thread),
+interleaved with the default ones, to tell apart what limits the default figure:
+- ``serial speed-up``: what two callers gain on this host when no call is parallel;
+- ``p``: a lone caller's gain from the pool (serial 1-thread time over default 1-thread
+  time). Two callers that each run serially gain at most 2 / p over one caller that has
+  the pool, so the default speed-up can reach 1.7 only where p <= 1.18;
+- ``2 threads, default / serial``: the time of two callers with the pool at its default
+  over their time with it off. Near 1 or below, concurrent callers are not slowed by the
+  pool: it yields to them. Well above 1, its workers fight the callers for the cores.
+
+Writes benchmarks/results/threads.md and threads.json.
 """
 
 from __future__ import annotations
@@ -27,19 +39,35 @@ from bench_peers import problem, write_results
 
 
 def speedup(fn: Callable[[], Any], runs: int, rounds: int = 5) -> dict[str, float]:
-    """Median wall time of ``runs`` calls on 1 and on 2 threads, and their ratio."""
-    times: dict[int, list[float]] = {1: [], 2: []}
+    """Median wall times of ``runs`` calls on 1 and on 2 threads, with hapf's pool at its
+    default and with it off (``set_num_threads(1)``), the four interleaved round by round."""
+    settings = {"default": 0, "serial": 1}
+    times: dict[tuple[str, int], list[float]] = {
+        (name, workers): [] for name in settings for workers in (1, 2)}
     with ThreadPoolExecutor(1) as one, ThreadPoolExecutor(2) as two:
         pools = {1: one, 2: two}
-        for pool in pools.values():
-            list(pool.map(lambda _: fn(), range(4)))  # warm up
-        for _ in range(rounds):
-            for workers, pool in pools.items():
-                t0 = time.perf_counter()
-                list(pool.map(lambda _: fn(), range(runs)))
-                times[workers].append(time.perf_counter() - t0)
-    t1, t2 = statistics.median(times[1]), statistics.median(times[2])
-    return {"one_thread_s": t1, "two_threads_s": t2, "speedup": t1 / t2}
+        try:
+            for threads in settings.values():
+                hapf.set_num_threads(threads)
+                for pool in pools.values():
+                    list(pool.map(lambda _: fn(), range(4)))  # warm up
+            for _ in range(rounds):
+                for name, threads in settings.items():
+                    hapf.set_num_threads(threads)
+                    for workers, pool in pools.items():
+                        t0 = time.perf_counter()
+                        list(pool.map(lambda _: fn(), range(runs)))
+                        times[name, workers].append(time.perf_counter() - t0)
+        finally:
+            hapf.set_num_threads(0)
+    m = {key: statistics.median(ts) for key, ts in times.items()}
+    p = m["serial", 1] / m["default", 1]
+    return {"one_thread_s": m["default", 1], "two_threads_s": m["default", 2],
+            "speedup": m["default", 1] / m["default", 2],
+            "serial_one_thread_s": m["serial", 1], "serial_two_threads_s": m["serial", 2],
+            "serial_speedup": m["serial", 1] / m["serial", 2],
+            "lone_caller_p": p, "bound": 2.0 / p,
+            "two_threads_default_over_serial": m["default", 2] / m["serial", 2]}
 
 
 def calls(scale: int) -> dict[str, tuple[Callable[[], Any], int]]:
@@ -60,12 +88,20 @@ def main() -> int:
         for name, (fn, runs) in calls(scale).items():
             rows.append({"scale": scale, "call": name, "runs": runs, **speedup(fn, runs)})
     lines = ["# Two Python threads against one", "",
-             "Default settings; medians of 5 alternating rounds (benchmarks/bench_threads.py).",
-             "", "| call | scale | calls | 1 thread (s) | 2 threads (s) | speed-up |",
-             "|---|---|---|---|---|---|"]
+             "Medians of 5 alternating rounds (benchmarks/bench_threads.py). Issue 15's figure is",
+             "the speed-up with default settings; the serial columns are the same calls with",
+             "`set_num_threads(1)`, in the same rounds. p is a lone caller's gain from the pool,",
+             "2 / p the most two serial callers can gain over it, and the last column two",
+             "callers' time with the pool at its default over their time with it off.",
+             "",
+             "| call | scale | calls | 1 thread (s) | 2 threads (s) | speed-up "
+             "| serial speed-up | p | 2 / p | 2 threads, default / serial |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['call']} | x{r['scale']} | {r['runs']} | {r['one_thread_s']:.3f} | "
-                     f"{r['two_threads_s']:.3f} | {r['speedup']:.2f}x |")
+                     f"{r['two_threads_s']:.3f} | {r['speedup']:.2f}x | "
+                     f"{r['serial_speedup']:.2f}x | {r['lone_caller_p']:.2f} | "
+                     f"{r['bound']:.2f} | {r['two_threads_default_over_serial']:.2f} |")
     text = "\n".join(lines) + "\n"
     write_results("threads", text, rows)
     return 0
