@@ -2,10 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace hapf {
@@ -21,6 +25,35 @@ TEST(ParallelFor, CoversTheRangeOnceForEveryThreadCount) {
       });
       for (auto& h : hits) EXPECT_EQ(h.load(), 1);
     }
+  }
+  set_num_threads(0);
+}
+
+// More chunks than threads (up to 4 a thread), each of at least the grain but the last,
+// disjoint and covering the range; with as many threads as the range allows, one each.
+TEST(ParallelFor, SplitsIntoChunksOfAtLeastTheGrain) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // past any contention window
+  set_num_threads(2);
+  // (n, grain, chunks): 4 a thread where the grain allows, else n / grain, at least 2.
+  for (const auto& [n, grain, want] :
+       std::vector<std::tuple<Index, Index, size_t>>{{1000, 1, 8}, {1000, 300, 3}, {7, 3, 2}, {64, 8, 8}}) {
+    std::mutex mutex;
+    std::vector<std::pair<Index, Index>> chunks;
+    parallel_for(n, grain, [&](Index b, Index e) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      chunks.emplace_back(b, e);
+    });
+    std::sort(chunks.begin(), chunks.end());
+    ASSERT_FALSE(chunks.empty());
+    EXPECT_EQ(chunks.front().first, 0);
+    EXPECT_EQ(chunks.back().second, n);
+    for (size_t i = 0; i < chunks.size(); ++i) {
+      if (i + 1 < chunks.size()) {
+        EXPECT_EQ(chunks[i].second, chunks[i + 1].first) << n << " " << grain;
+        EXPECT_GE(chunks[i].second - chunks[i].first, grain) << n << " " << grain;
+      }
+    }
+    EXPECT_EQ(chunks.size(), want) << n << " " << grain;
   }
   set_num_threads(0);
 }
