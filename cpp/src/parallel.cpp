@@ -213,7 +213,8 @@ void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>&
     return;
   }
   // Up to 4 chunks a thread, none below the grain.
-  const Index pieces = std::max<Index>(threads, std::min<Index>(Index{4} * threads, n / std::max<Index>(1, grain)));
+  const Index pieces =
+      std::max<Index>(threads, std::min<Index>(Index{4} * threads, n / std::max<Index>(1, grain)));
   if (!Pool::instance().try_run(threads, n, pieces, body)) {
     const auto window = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::milliseconds(20));
