@@ -31,29 +31,111 @@ template <typename T>
 constexpr T kNone = T{1} << (8 * sizeof(T) - 2);
 constexpr Index kInt16Rows = kNone<std::int16_t>;
 
-// Step 1: distance in cells to the nearest obstacle in the same column, for the
-// columns [c0, c1). Scanned row by row (down, then up) rather than column by column so
-// that every inner loop runs over contiguous memory and vectorises.
+// Step 1 runs band by band: a band is a run of rows whose column distances fit in a
+// thread's share of the L2 cache, so that its down and up passes and its row pass
+// (step 2) read them from the cache. Why: over the whole map, the column distances were
+// written, read and written again in memory (at x8, 30 MB each time), and that pass
+// took as long on two threads as on one. What crosses a band's edge is, per column, the
+// distance from the band's first row up to the nearest obstacle above it, and from its
+// last row down to the nearest below: step 1a and 1b compute those.
+constexpr Index kBandBytes = Index{256} << 10;
+
+// Rows per band for a map of `cols` columns (at least 1, at most `rows`): what fits
+// kBandBytes, and at most an eighth of the map, so that even a map that fits in one band
+// splits across threads.
 template <typename T>
-void column_pass(OccupancyView occupancy, T* g, Index c0, Index c1) {
-  const Index rows = occupancy.rows();
+Index band_rows(Index rows, Index cols, Index requested) {
+  if (requested > 0) return std::min(rows, requested);
+  const Index fits = kBandBytes / (cols * static_cast<Index>(sizeof(T)));
+  return std::clamp<Index>(std::min(fits, (rows + 7) / 8), 1, rows);
+}
+
+// Step 1a, one band (rows [r0, r1)): per column c, the offset from r0 of the band's first
+// obstacle row (`first`) and the offset of its last obstacle row from r1 - 1 (`last`);
+// -1 where the band's column is free.
+inline void band_obstacle_rows(OccupancyView occupancy, Index r0, Index r1, std::int32_t* first,
+                               std::int32_t* last) {
   const Index cols = occupancy.cols();
-  const std::uint8_t* occ = occupancy.data();
-  const Index stride = occupancy.outerStride();
-  constexpr T none = kNone<T>;
-  for (Index c = c0; c < c1; ++c) g[c] = occ[c] ? T{0} : none;
-  for (Index r = 1; r < rows; ++r) {
-    const std::uint8_t* o = occ + r * stride;
-    const T* above = g + (r - 1) * cols;
-    T* here = g + r * cols;
-    for (Index c = c0; c < c1; ++c) {
-      here[c] = o[c] ? T{0} : std::min(static_cast<T>(above[c] + 1), none);
+  for (Index c = 0; c < cols; ++c) first[c] = last[c] = -1;
+  for (Index r = r0; r < r1; ++r) {
+    const std::uint8_t* o = occupancy.data() + r * occupancy.outerStride();
+    const auto down = static_cast<std::int32_t>(r - r0);
+    const auto up = static_cast<std::int32_t>(r1 - 1 - r);
+    for (Index c = 0; c < cols; ++c) {
+      first[c] = (o[c] != 0 && first[c] < 0) ? down : first[c];
+      last[c] = o[c] != 0 ? up : last[c];
     }
   }
-  for (Index r = rows - 2; r >= 0; --r) {
-    const T* below = g + (r + 1) * cols;
-    T* here = g + r * cols;
-    for (Index c = c0; c < c1; ++c) here[c] = std::min(here[c], static_cast<T>(below[c] + 1));
+}
+
+// Step 1b: band b's seeds from the bands' obstacle rows, in place. `first` becomes the
+// column distance at the row below band b (kNone past the map), `last` the one at the
+// row above it: what band b's up and down passes start from.
+template <typename T>
+void band_seeds(Index rows, Index cols, Index band, std::int32_t* first, std::int32_t* last) {
+  constexpr std::int32_t none = kNone<T>;
+  const Index bands = (rows + band - 1) / band;
+  std::vector<std::int32_t> carry(static_cast<size_t>(cols), none);
+  // Downward: the distance at band b's last row is its own (last) where it has an
+  // obstacle, else the one above it plus its height; kNone stays kNone.
+  for (Index b = 0; b < bands; ++b) {
+    const auto height = static_cast<std::int32_t>(std::min(rows, (b + 1) * band) - b * band);
+    std::int32_t* l = last + b * cols;
+    for (Index c = 0; c < cols; ++c) {
+      const std::int32_t own = l[c];
+      l[c] = carry[static_cast<size_t>(c)];
+      carry[static_cast<size_t>(c)] =
+          own >= 0 ? own : std::min(none, carry[static_cast<size_t>(c)] + height);
+    }
+  }
+  std::fill(carry.begin(), carry.end(), none);
+  for (Index b = bands - 1; b >= 0; --b) {
+    const auto height = static_cast<std::int32_t>(std::min(rows, (b + 1) * band) - b * band);
+    std::int32_t* f = first + b * cols;
+    for (Index c = 0; c < cols; ++c) {
+      const std::int32_t own = f[c];
+      f[c] = carry[static_cast<size_t>(c)];
+      carry[static_cast<size_t>(c)] =
+          own >= 0 ? own : std::min(none, carry[static_cast<size_t>(c)] + height);
+    }
+  }
+}
+
+// Step 1c, one band: distance in cells to the nearest obstacle in the same column, for
+// rows [r0, r1) into g (their rows 0..), from the seeds at the rows above (`above`) and
+// below (`below`). Scanned row by row (down, then up) so that every inner loop runs over
+// contiguous memory and vectorises.
+template <typename T>
+void band_column_pass(OccupancyView occupancy, Index r0, Index r1, const std::int32_t* above,
+                      const std::int32_t* below, T* g) {
+  const Index cols = occupancy.cols();
+  constexpr T none = kNone<T>;
+  const std::uint8_t* occ = occupancy.data();
+  const Index stride = occupancy.outerStride();
+  {
+    const std::uint8_t* o = occ + r0 * stride;
+    for (Index c = 0; c < cols; ++c) {
+      g[c] = o[c] ? T{0} : static_cast<T>(std::min<std::int32_t>(above[c] + 1, none));
+    }
+  }
+  for (Index r = r0 + 1; r < r1; ++r) {
+    const std::uint8_t* o = occ + r * stride;
+    const T* up = g + (r - 1 - r0) * cols;
+    T* here = g + (r - r0) * cols;
+    for (Index c = 0; c < cols; ++c) {
+      here[c] = o[c] ? T{0} : std::min(static_cast<T>(up[c] + 1), none);
+    }
+  }
+  {
+    T* here = g + (r1 - 1 - r0) * cols;
+    for (Index c = 0; c < cols; ++c) {
+      here[c] = static_cast<T>(std::min<std::int32_t>(here[c], below[c] + 1));
+    }
+  }
+  for (Index r = r1 - 2; r >= r0; --r) {
+    const T* down = g + (r + 1 - r0) * cols;
+    T* here = g + (r - r0) * cols;
+    for (Index c = 0; c < cols; ++c) here[c] = std::min(here[c], static_cast<T>(down[c] + 1));
   }
 }
 
@@ -155,9 +237,9 @@ class RowEnvelope {
   std::vector<double> z_;
 };
 
-// The column distances of step 1, kept per calling thread and reused: a fresh buffer of
-// a few MB costs a page fault per 4 KiB, as much as the pass itself on a small map. It
-// holds 2 or 4 bytes per cell of the largest map this thread transformed.
+// The column distances of one band (step 1c), kept per thread and reused: a fresh buffer
+// costs a page fault per 4 KiB, as much as the pass itself on a small map. It holds a
+// band of the widest map this thread transformed: at most kBandBytes, or one row.
 class Scratch {
  public:
   template <typename T>
@@ -189,23 +271,73 @@ Scratch& thread_scratch() {
   return scratch;
 }
 
-// The transform's rows [row0, row1) into out's rows 0.. (all rows by default).
+// Bytes per cell of a transform's scratch: the seeds (8 bytes per band and column) and
+// one band of column distances for each of up to two threads.
+template <typename T>
+double scratch_bytes_per_cell(Index rows, Index cols) {
+  const Index band = band_rows<T>(rows, cols, 0);
+  const Index bands = (rows + band - 1) / band;
+  return (8.0 * static_cast<double>(bands) + 2.0 * static_cast<double>(sizeof(T) * band)) /
+         static_cast<double>(rows);
+}
+
+// The same for a map, with the column distances' type it takes.
+double scratch_bytes_per_cell(OccupancyView occupancy) {
+  const Index rows = occupancy.rows();
+  const Index cols = occupancy.cols();
+  return rows < kInt16Rows ? scratch_bytes_per_cell<std::int16_t>(rows, cols)
+                           : scratch_bytes_per_cell<std::int32_t>(rows, cols);
+}
+
+// Checks the memory of the scratch, before anything is allocated.
+void require_scratch_memory(OccupancyView occupancy) {
+  require_memory(occupancy.rows(), occupancy.cols(), scratch_bytes_per_cell(occupancy),
+                 "distance_transform (scratch)");
+}
+
+// The band's bookkeeping of one call (step 1a and 1b): 8 bytes per band and column.
+struct BandSeeds {
+  std::vector<std::int32_t> first;
+  std::vector<std::int32_t> last;
+};
+
+// The transform's rows [row0, row1) into out's rows 0.. (all rows by default), in bands
+// of `requested_band` rows (0: as many as fit kBandBytes).
 template <typename T>
 void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, Index row0 = 0,
-               Index row1 = -1) {
+               Index row1 = -1, Index requested_band = 0) {
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
   if (row1 < 0) row1 = rows;
-  T* g = thread_scratch().get<T>(static_cast<size_t>(rows * cols));
-  // Columns are independent in step 1 and rows in step 2: each splits across threads.
+  const Index band = band_rows<T>(rows, cols, requested_band);
+  const Index bands = (rows + band - 1) / band;
+  const auto cells = static_cast<size_t>(bands * cols);
+  BandSeeds seeds{std::vector<std::int32_t>(cells), std::vector<std::int32_t>(cells)};
+  // Bands are independent in step 1a and in 1c with step 2: each splits across threads.
   // The grain keeps a thread's share at 32k cells or more.
-  parallel_for(cols, std::max<Index>(1, (1 << 15) / rows),
-               [&](Index c0, Index c1) { column_pass(occupancy, g, c0, c1); });
-  parallel_for(row1 - row0, std::max<Index>(1, (1 << 15) / cols), [&](Index r0, Index r1) {
+  const Index grain = std::max<Index>(1, (Index{1} << 15) / (band * cols));
+  parallel_for(bands, grain, [&](Index b0, Index b1) {
+    for (Index b = b0; b < b1; ++b) {
+      band_obstacle_rows(occupancy, b * band, std::min(rows, (b + 1) * band),
+                         seeds.first.data() + b * cols, seeds.last.data() + b * cols);
+    }
+  });
+  band_seeds<T>(rows, cols, band, seeds.first.data(), seeds.last.data());
+  // Only the bands that hold rows of [row0, row1).
+  const Index b_first = row0 / band;
+  const Index b_end = (row1 + band - 1) / band;
+  parallel_for(b_end - b_first, grain, [&](Index i0, Index i1) {
     RowEnvelope envelope(cols);
-    // A row of a row-major array is contiguous, whatever the outer stride.
-    for (Index r = row0 + r0; r < row0 + r1; ++r) {
-      envelope.transform(g + r * cols, &out(r - row0, 0), cols);
+    T* g = thread_scratch().get<T>(static_cast<size_t>(band * cols));
+    for (Index b = b_first + i0; b < b_first + i1; ++b) {
+      const Index r0 = b * band;
+      const Index r1 = std::min(rows, r0 + band);
+      band_column_pass(occupancy, r0, r1, seeds.last.data() + b * cols,
+                       seeds.first.data() + b * cols, g);
+      // A row of a row-major array is contiguous, whatever the outer stride.
+      for (Index r = std::max(r0, row0); r < std::min(r1, row1); ++r) {
+        envelope.transform(g + (r - r0) * cols, &out(r - row0, 0), cols);
+      }
     }
   });
 }
@@ -217,7 +349,7 @@ void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out
   if (out.rows() != occupancy.rows() || out.cols() != occupancy.cols()) {
     throw std::invalid_argument("distance_transform: output shape differs from occupancy shape");
   }
-  require_memory(occupancy.rows(), occupancy.cols(), 4.0, "distance_transform (scratch)");
+  require_scratch_memory(occupancy);
   if (occupancy.rows() < kInt16Rows) {
     transform<std::int16_t>(occupancy, out);
   } else {
@@ -235,7 +367,7 @@ void distance_transform_rows_into(OccupancyView occupancy, Index row0, Index row
   if (out.rows() != row1 - row0 || out.cols() != occupancy.cols()) {
     throw std::invalid_argument("distance_transform_rows_into: output shape is not rows x cols");
   }
-  require_memory(occupancy.rows(), occupancy.cols(), 4.0, "distance_transform (scratch)");
+  require_scratch_memory(occupancy);
   if (occupancy.rows() < kInt16Rows) {
     transform<std::int16_t>(occupancy, out, row0, row1);
   } else {
@@ -245,7 +377,9 @@ void distance_transform_rows_into(OccupancyView occupancy, Index row0, Index row
 
 FieldArray distance_transform(OccupancyView occupancy) {
   require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
-  require_memory(occupancy.rows(), occupancy.cols(), kDistanceBytesPerCell, "distance_transform");
+  // The output and the scratch, checked together before either is allocated.
+  require_memory(occupancy.rows(), occupancy.cols(), 8.0 + scratch_bytes_per_cell(occupancy),
+                 "distance_transform");
   FieldArray out = dense_field(occupancy.rows(), occupancy.cols());
   distance_transform_into(occupancy, out);
   return out;

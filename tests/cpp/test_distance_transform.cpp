@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -156,6 +157,31 @@ TEST(DistanceTransform, IntoBufferAndShapeChecks) {
   FieldArray wrong(3, 4);
   EXPECT_THROW(distance_transform_into(occ, wrong), std::invalid_argument);
   EXPECT_THROW(distance_transform(OccupancyArray(0, 4)), std::invalid_argument);
+}
+
+// The column pass runs in bands of at most an eighth of the rows: what crosses a band's
+// edge is the distance to the nearest obstacle above and below it, carried over bands
+// without obstacles. One column with an obstacle at the top only, one at the bottom
+// only, one without, and one with both; then some rows alone across band edges.
+TEST(DistanceTransform, ColumnDistancesCrossBandsWithoutObstacles) {
+  const Index rows = 100;
+  OccupancyArray occ = OccupancyArray::Zero(rows, 4);
+  occ(0, 0) = 1;
+  occ(rows - 1, 1) = 1;
+  occ(3, 3) = 1;
+  occ(rows - 4, 3) = 1;
+  const FieldArray d = distance_transform(occ);
+  const auto exact = [](Index dr, Index dc) { return std::sqrt(static_cast<double>(dr * dr + dc * dc)); };
+  for (Index r = 0; r < rows; ++r) {
+    for (Index c = 0; c < 4; ++c) {
+      const double want = std::min({exact(r, c), exact(rows - 1 - r, c - 1), exact(r - 3, c - 3),
+                                    exact(rows - 4 - r, c - 3)});
+      ASSERT_EQ(d(r, c), want) << "(" << r << ", " << c << ")";
+    }
+  }
+  FieldArray some(64, 4);
+  distance_transform_rows_into(occ, 13, 77, some);
+  EXPECT_TRUE((some == d.middleRows(13, 64)).all());
 }
 
 TEST(DistanceTransform, SomeRowsOnlyEqualThoseOfTheWholeTransform) {

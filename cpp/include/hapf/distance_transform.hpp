@@ -10,8 +10,8 @@
 
 namespace hapf {
 
-/// Bytes per cell a distance transform allocates, at most: the float64 output and an int16 (under 16384 rows) or int32 scratch.
-constexpr double kDistanceBytesPerCell = 12.0;
+/// Bytes per cell a distance transform allocates at most on maps of 64 rows or more and up to 65536 columns (8.7 on the paper's map 1): the float64 output and its scratch (a band of column distances per thread, 8 bytes per band and column).
+constexpr double kDistanceBytesPerCell = 12.5;
 
 /// Distance in cells from each cell centre to the nearest obstacle centre; 0 on obstacles, +inf everywhere without obstacles.
 FieldArray distance_transform(OccupancyView occupancy);
@@ -19,7 +19,7 @@ FieldArray distance_transform(OccupancyView occupancy);
 /// The same transform written into `out`, which must have the occupancy's shape.
 void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out);
 
-/// Rows [row0, row1) of the transform only, into `out` ((row1 - row0) x cols): the column pass covers every row, the row pass these.
+/// Rows [row0, row1) of the transform only, into `out` ((row1 - row0) x cols): the column and row passes cover the bands of rows that hold them, and a pass over the occupancy the rest.
 void distance_transform_rows_into(OccupancyView occupancy, Index row0, Index row1,
                                   Eigen::Ref<FieldArray> out);
 
