@@ -75,30 +75,23 @@ template <typename T>
 void band_seeds(Index rows, Index cols, Index band, std::int32_t* first, std::int32_t* last) {
   constexpr std::int32_t none = kNone<T>;
   const Index bands = (rows + band - 1) / band;
-  std::vector<std::int32_t> carry(static_cast<size_t>(cols), none);
-  // Downward: the distance at band b's last row is its own (last) where it has an
-  // obstacle, else the one above it plus its height; kNone stays kNone.
-  for (Index b = 0; b < bands; ++b) {
+  std::vector<std::int32_t> carry(static_cast<size_t>(cols));
+  // Band b's own distance at its far edge (`own`, from 1a) becomes the carry into it,
+  // and the carry out of it is its own where it has an obstacle, else the carry in plus
+  // its height; kNone stays kNone.
+  const auto pass = [&](Index b, std::int32_t* own) {
     const auto height = static_cast<std::int32_t>(std::min(rows, (b + 1) * band) - b * band);
-    std::int32_t* l = last + b * cols;
     for (Index c = 0; c < cols; ++c) {
-      const std::int32_t own = l[c];
-      l[c] = carry[static_cast<size_t>(c)];
-      carry[static_cast<size_t>(c)] =
-          own >= 0 ? own : std::min(none, carry[static_cast<size_t>(c)] + height);
+      std::int32_t& in = carry[static_cast<size_t>(c)];
+      const std::int32_t out = own[c] >= 0 ? own[c] : std::min(none, in + height);
+      own[c] = in;
+      in = out;
     }
-  }
+  };
   std::fill(carry.begin(), carry.end(), none);
-  for (Index b = bands - 1; b >= 0; --b) {
-    const auto height = static_cast<std::int32_t>(std::min(rows, (b + 1) * band) - b * band);
-    std::int32_t* f = first + b * cols;
-    for (Index c = 0; c < cols; ++c) {
-      const std::int32_t own = f[c];
-      f[c] = carry[static_cast<size_t>(c)];
-      carry[static_cast<size_t>(c)] =
-          own >= 0 ? own : std::min(none, carry[static_cast<size_t>(c)] + height);
-    }
-  }
+  for (Index b = 0; b < bands; ++b) pass(b, last + b * cols);  // downward
+  std::fill(carry.begin(), carry.end(), none);
+  for (Index b = bands - 1; b >= 0; --b) pass(b, first + b * cols);  // upward
 }
 
 // Step 1c, one band: distance in cells to the nearest obstacle in the same column, for
