@@ -31,13 +31,14 @@ template <typename T>
 constexpr T kNone = T{1} << (8 * sizeof(T) - 2);
 constexpr Index kInt16Rows = kNone<std::int16_t>;
 
-// Step 1 runs band by band: a band is a run of rows whose column distances fit in a
-// thread's share of the L2 cache, so that its down and up passes and its row pass
+// Step 1 runs band by band: a band is a run of rows whose column distances fit in
+// 256 KiB, a part of a core's L2 cache, so that its down and up passes and its row pass
 // (step 2) read them from the cache. Why: over the whole map, the column distances were
-// written, read and written again in memory (at x8, 30 MB each time), and that pass
-// took as long on two threads as on one. What crosses a band's edge is, per column, the
-// distance from the band's first row up to the nearest obstacle above it, and from its
-// last row down to the nearest below: step 1a and 1b compute those.
+// written, read and written again in memory (at x8, 30 MB each time), and that pass took
+// about as long on two threads as on one (16 to 18 ms at x8). What crosses a band's edge
+// is, per column, the distance from the row above the band up to the nearest obstacle
+// at or above it, and from the row below it down to the nearest at or below it: steps
+// 1a and 1b compute those.
 constexpr Index kBandBytes = Index{256} << 10;
 
 // Rows per band for a map of `cols` columns (at least 1, at most `rows`): what fits
@@ -69,8 +70,9 @@ inline void band_obstacle_rows(OccupancyView occupancy, Index r0, Index r1, std:
 }
 
 // Step 1b: band b's seeds from the bands' obstacle rows, in place. `first` becomes the
-// column distance at the row below band b (kNone past the map), `last` the one at the
-// row above it: what band b's up and down passes start from.
+// distance from the row below band b down to the nearest obstacle at or below it, `last`
+// the distance from the row above it up to the nearest at or above it (kNone past the
+// map's edge or without such an obstacle): what band b's up and down passes start from.
 template <typename T>
 void band_seeds(Index rows, Index cols, Index band, std::int32_t* first, std::int32_t* last) {
   constexpr std::int32_t none = kNone<T>;
