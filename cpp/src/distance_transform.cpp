@@ -290,11 +290,20 @@ void require_scratch_memory(OccupancyView occupancy) {
                  "distance_transform (scratch)");
 }
 
-// The band's bookkeeping of one call (step 1a and 1b): 8 bytes per band and column.
+// The bands' bookkeeping (steps 1a and 1b): 8 bytes per band and column, kept per
+// calling thread and reused like the scratch (at x8, 4.6 MB a call that would be
+// allocated, zeroed and faulted in afresh).
 struct BandSeeds {
   std::vector<std::int32_t> first;
   std::vector<std::int32_t> last;
 };
+
+BandSeeds& thread_seeds(size_t cells) {
+  thread_local BandSeeds seeds;
+  seeds.first.resize(cells);
+  seeds.last.resize(cells);
+  return seeds;
+}
 
 // The transform's rows [row0, row1) into out's rows 0.. (all rows by default), in bands
 // of `requested_band` rows (0: as many as fit kBandBytes).
@@ -307,7 +316,7 @@ void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, Index row0 
   const Index band = band_rows<T>(rows, cols, requested_band);
   const Index bands = (rows + band - 1) / band;
   const auto cells = static_cast<size_t>(bands * cols);
-  BandSeeds seeds{std::vector<std::int32_t>(cells), std::vector<std::int32_t>(cells)};
+  BandSeeds& seeds = thread_seeds(cells);
   // Bands are independent in step 1a and in 1c with step 2: each splits across threads.
   // The grain keeps a thread's share at 32k cells or more.
   const Index grain = std::max<Index>(1, (Index{1} << 15) / (band * cols));
