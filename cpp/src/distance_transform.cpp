@@ -45,8 +45,7 @@ constexpr Index kBandBytes = Index{256} << 10;
 // kBandBytes, and at most an eighth of the map, so that even a map that fits in one band
 // splits across threads.
 template <typename T>
-Index band_rows(Index rows, Index cols, Index requested) {
-  if (requested > 0) return std::min(rows, requested);
+Index band_rows(Index rows, Index cols) {
   const Index fits = kBandBytes / (cols * static_cast<Index>(sizeof(T)));
   return std::clamp<Index>(std::min(fits, (rows + 7) / 8), 1, rows);
 }
@@ -270,7 +269,7 @@ Scratch& thread_scratch() {
 // one band of column distances for each of up to two threads.
 template <typename T>
 double scratch_bytes_per_cell(Index rows, Index cols) {
-  const Index band = band_rows<T>(rows, cols, 0);
+  const Index band = band_rows<T>(rows, cols);
   const Index bands = (rows + band - 1) / band;
   return (8.0 * static_cast<double>(bands) + 2.0 * static_cast<double>(sizeof(T) * band)) /
          static_cast<double>(rows);
@@ -305,15 +304,14 @@ BandSeeds& thread_seeds(size_t cells) {
   return seeds;
 }
 
-// The transform's rows [row0, row1) into out's rows 0.. (all rows by default), in bands
-// of `requested_band` rows (0: as many as fit kBandBytes).
+// The transform's rows [row0, row1) into out's rows 0.. (all rows by default).
 template <typename T>
 void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, Index row0 = 0,
-               Index row1 = -1, Index requested_band = 0) {
+               Index row1 = -1) {
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
   if (row1 < 0) row1 = rows;
-  const Index band = band_rows<T>(rows, cols, requested_band);
+  const Index band = band_rows<T>(rows, cols);
   const Index bands = (rows + band - 1) / band;
   const auto cells = static_cast<size_t>(bands * cols);
   BandSeeds& seeds = thread_seeds(cells);
