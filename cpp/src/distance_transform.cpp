@@ -61,9 +61,11 @@ inline void band_obstacle_rows(OccupancyView occupancy, Index r0, Index r1, std:
     const std::uint8_t* o = occupancy.data() + r * occupancy.outerStride();
     const auto down = static_cast<std::int32_t>(r - r0);
     const auto up = static_cast<std::int32_t>(r1 - 1 - r);
+    // Selects without a branch (& rather than &&), so that the loop vectorises.
     for (Index c = 0; c < cols; ++c) {
-      first[c] = (o[c] != 0 && first[c] < 0) ? down : first[c];
-      last[c] = o[c] != 0 ? up : last[c];
+      const bool obstacle = o[c] != 0;
+      first[c] = (obstacle & (first[c] < 0)) ? down : first[c];
+      last[c] = obstacle ? up : last[c];
     }
   }
 }
@@ -116,8 +118,13 @@ void band_column_pass(OccupancyView occupancy, Index r0, Index r1, const std::in
     const std::uint8_t* o = occ + r * stride;
     const T* up = g + (r - 1 - r0) * cols;
     T* here = g + (r - r0) * cols;
+    // The distance from above is computed whatever o[c] is, so that the select has no
+    // branch and the loop vectorises. Why it matters: with the load under the branch,
+    // GCC 12 compiled this loop to scalar code with a jump per cell, 21% of a serial
+    // transform on map 1 (perf).
     for (Index c = 0; c < cols; ++c) {
-      here[c] = o[c] ? T{0} : std::min(static_cast<T>(up[c] + 1), none);
+      const T from_above = std::min(static_cast<T>(up[c] + 1), none);
+      here[c] = o[c] != 0 ? T{0} : from_above;
     }
   }
   {
@@ -135,58 +142,107 @@ void band_column_pass(OccupancyView occupancy, Index r0, Index r1, const std::in
 
 // Step 2: along one row, d(q) = min_v (q - v)^2 + f(v), the lower envelope of the
 // parabolas rooted at the finite samples of f (Felzenszwalb & Huttenlocher, Algorithm 1).
+// Two shortcuts, both exact:
+// - Only the columns that hold an obstacle somewhere root parabolas (set_columns). Why:
+//   a column without one is kNone in every row, and skipping it sample by sample was a
+//   branch per cell (on map 1, 41% of the cells are in such columns).
+// - An obstacle in the row ends the envelope: for x >= q, (x - q)^2 <= (x - v)^2 + f(v)
+//   for every v < q, so the samples left of a run of obstacles [q, e) are read off, the
+//   run is zeros, and the envelope restarts with the parabola at e - 1 alone. Why: each
+//   obstacle cell was a push and a one-sample segment; on map 1 a quarter of the cells
+//   are obstacles, and the row pass took 0.83 to 0.85 of its time without them.
 class RowEnvelope {
  public:
-  explicit RowEnvelope(Index n) : v_(n), f_(n), a_(n), z_(n + 1) {}
+  explicit RowEnvelope(Index n) : v_(n), f_(n), a_(n), z_(n + 1) { columns_.reserve(n); }
 
-  // `g` holds n column distances (kNone<T>: none); `row` receives the distances. The
-  // envelope stores, per parabola k, its root v_[k], its f_[k] = g^2 and its offset
-  // a_[k] = f + v^2: nothing is written per column before the read-out.
+  // The columns that root parabolas, from one row of column distances `g` (n of them):
+  // those that are not kNone<T>. A column is kNone<T> in every row or in none (it has
+  // an obstacle or not), so one row of a band gives them for the band.
+  template <typename T>
+  void set_columns(const T* g, Index n) {
+    columns_.clear();
+    for (Index c = 0; c < n; ++c) {
+      if (g[c] != kNone<T>) columns_.push_back(static_cast<std::int32_t>(c));
+    }
+  }
+
+  // `g` holds n column distances (kNone<T>: none) of a row of the band set_columns was
+  // given; `row` receives the distances. The envelope stores, per parabola k, its root
+  // v_[k], its f_[k] = g^2 and its offset a_[k] = f + v^2: nothing is written per column
+  // before the read-out.
   template <typename T>
   void transform(const T* g, double* row, Index n) {
-    // Step 2a: build the envelope. z_[k] is where parabola k starts to be lowest.
-    Index k = -1;
-    for (Index q = 0; q < n; ++q) {
-      if (g[q] == kNone<T>) continue;  // A column without obstacles roots no parabola.
-      const double qd = static_cast<double>(q);
-      const double fq = static_cast<double>(g[q]) * static_cast<double>(g[q]);
-      const double aq = fq + qd * qd;
-      if (k < 0) {
-        k = 0;
-        push(0, q, fq, aq, -kInf);
+    Index k = -1;     // the envelope's last parabola; -1: none yet
+    Index done = 0;   // samples [0, done) are written
+    const std::int32_t* columns = columns_.data();
+    const auto count = static_cast<Index>(columns_.size());
+    for (Index i = 0; i < count;) {
+      const Index q = columns[i];
+      if (g[q] != 0) {
+        add(k, q, static_cast<double>(g[q]) * static_cast<double>(g[q]));
+        ++i;
         continue;
       }
-      // Parabola k is hidden when the intersection s = num / den lies at or left of
-      // z_[k]. den > 0, so the test needs no division; z_[0] = -inf stops the loop
-      // before k goes negative.
-      double num = aq - a_[k];
-      double den = 2.0 * (qd - static_cast<double>(v_[k]));
-      while (num <= z_[k] * den) {
-        --k;
-        num = aq - a_[k];
-        den = 2.0 * (qd - static_cast<double>(v_[k]));
-      }
-      ++k;
-      push(k, q, fq, aq, num / den);
+      // A run of obstacles [q, e): every cell of it is a column with an obstacle, so it
+      // is the next e - q entries of columns_.
+      Index e = q + 1;
+      while (e < n && g[e] == 0) ++e;
+      add(k, q, 0.0);  // the obstacle at q bounds the samples left of it
+      read_out(row, done, q, k);
+      std::fill(row + q, row + e, 0.0);
+      k = 0;
+      const double last = static_cast<double>(e - 1);
+      push(0, e - 1, 0.0, last * last, -kInf);
+      done = e;
+      i += e - q;
     }
     if (k < 0) {  // No parabola at all: the row is +inf.
       for (Index q = 0; q < n; ++q) row[q] = kInf;
       return;
     }
-    // Step 2b: read the envelope off at every sample. Sample q belongs to the first
-    // parabola j with z_[j + 1] >= q, so parabola j covers the samples after the last
-    // one's up to floor(z_[j + 1]). Why by segments: the inner loop has no branch, and
-    // two samples share one packed square root (on map 1, 10 to 20% of the row pass).
-    Index q = 0;
+    read_out(row, done, n, k);
+  }
+
+ private:
+  // Step 2a: adds the parabola rooted at column q with f(q) = fq to the envelope whose
+  // last parabola is k. z_[k] is where parabola k starts to be lowest.
+  void add(Index& k, Index q, double fq) {
+    const double qd = static_cast<double>(q);
+    const double aq = fq + qd * qd;
+    if (k < 0) {
+      k = 0;
+      push(0, q, fq, aq, -kInf);
+      return;
+    }
+    // Parabola k is hidden when the intersection s = num / den lies at or left of z_[k].
+    // den > 0, so the test needs no division; z_[0] = -inf stops the loop before k goes
+    // negative.
+    double num = aq - a_[k];
+    double den = 2.0 * (qd - static_cast<double>(v_[k]));
+    while (num <= z_[k] * den) {
+      --k;
+      num = aq - a_[k];
+      den = 2.0 * (qd - static_cast<double>(v_[k]));
+    }
+    ++k;
+    push(k, q, fq, aq, num / den);
+  }
+
+  // Step 2b: reads the envelope (parabolas 0..k) off at the samples [begin, limit).
+  // Sample q belongs to the first parabola j with z_[j + 1] >= q, so parabola j covers
+  // the samples after the last one's up to floor(z_[j + 1]). Why by segments: the inner
+  // loop has no branch, and two samples share one packed square root (on map 1, 10 to
+  // 20% of the row pass).
+  void read_out(double* row, Index begin, Index limit, Index k) const {
+    Index q = begin;
     for (Index j = 0; j <= k; ++j) {
-      const Index end = segment_end(z_[j + 1], n);
+      const Index end = segment_end(z_[j + 1], limit);
       if (end <= q) continue;  // parabola j is lowest only between two samples
       write_segment(row, q, end, static_cast<double>(v_[j]), f_[j]);
       q = end;
     }
   }
 
- private:
   // One past the last sample at or left of z, clamped to [0, n]: floor(z) + 1.
   static Index segment_end(double z, Index n) {
     if (!(z < static_cast<double>(n - 1))) return n;  // z = +inf included
@@ -229,6 +285,7 @@ class RowEnvelope {
   std::vector<double> f_;
   std::vector<double> a_;
   std::vector<double> z_;
+  std::vector<std::int32_t> columns_;  // the columns that root parabolas, ascending
 };
 
 // The column distances of one band (step 1c), kept per thread and reused: a fresh buffer
@@ -336,6 +393,7 @@ void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, Index row0 
       const Index r1 = std::min(rows, r0 + band);
       band_column_pass(occupancy, r0, r1, seeds.last.data() + b * cols,
                        seeds.first.data() + b * cols, g);
+      envelope.set_columns(g, cols);
       // A row of a row-major array is contiguous, whatever the outer stride.
       for (Index r = std::max(r0, row0); r < std::min(r1, row1); ++r) {
         envelope.transform(g + (r - r0) * cols, &out(r - row0, 0), cols);

@@ -64,6 +64,41 @@ TEST(DistanceTransform, RandomGridsMatchBruteForce) {
   }
 }
 
+// The row pass's shortcuts (distance_transform.cpp): runs of obstacles that end the
+// envelope, at a row's start, middle and end, and columns without any obstacle between
+// them. Walls and blocks make long runs, which random cells rarely do; the values are
+// square roots of the same integers, so they must be equal, not near.
+TEST(DistanceTransform, WallsBlocksAndFreeColumnsMatchBruteForceExactly) {
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<int> size(1, 40);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 150; ++trial) {
+    const Index rows = size(rng);
+    const Index cols = size(rng);
+    OccupancyArray occ = OccupancyArray::Zero(rows, cols);
+    const int blocks = static_cast<int>(unit(rng) * 6);
+    for (int b = 0; b < blocks; ++b) {
+      const auto r0 = static_cast<Index>(unit(rng) * static_cast<double>(rows));
+      const auto c0 = static_cast<Index>(unit(rng) * static_cast<double>(cols));
+      const Index h = 1 + static_cast<Index>(unit(rng) * 4);
+      const Index w = 1 + static_cast<Index>(unit(rng) * static_cast<double>(cols));
+      occ.block(r0, c0, std::min(h, rows - r0), std::min(w, cols - c0)).setOnes();
+    }
+    // Some columns cleared from top to bottom, so that they hold no obstacle at all.
+    for (Index c = 0; c < cols; ++c) {
+      if (unit(rng) < 0.3) occ.col(c).setZero();
+    }
+    SCOPED_TRACE(testing::Message() << "trial " << trial << " shape " << rows << "x" << cols);
+    const FieldArray got = distance_transform(occ);
+    const FieldArray want = brute_force(occ);
+    for (Index r = 0; r < rows; ++r) {
+      for (Index c = 0; c < cols; ++c) {
+        ASSERT_EQ(got(r, c), want(r, c)) << "at " << r << "," << c;
+      }
+    }
+  }
+}
+
 TEST(DistanceTransform, NoObstacleIsInfiniteEverywhere) {
   const FieldArray d = distance_transform(OccupancyArray::Zero(5, 7));
   EXPECT_TRUE((d == kInf).all());
