@@ -1,6 +1,7 @@
 #include "hapf/memory.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -16,6 +17,10 @@ namespace hapf {
 namespace {
 
 std::atomic<std::size_t> g_limit{0};
+
+// The last reading of available_bytes() and its time in steady-clock ticks (0: none).
+std::atomic<std::size_t> g_reading{0};
+std::atomic<std::int64_t> g_reading_ticks{0};
 
 // MemAvailable (the kernel's estimate, page cache included) or, without /proc, the free
 // physical pages. Why not total memory: a limit beyond what is free would let a call
@@ -86,7 +91,32 @@ std::size_t memory_limit() {
 void require_memory(Index rows, Index cols, double bytes_per_cell, const char* what) {
   // In doubles: rows * cols * bytes cannot overflow there.
   const double need = static_cast<double>(rows) * static_cast<double>(cols) * bytes_per_cell;
-  const double limit = static_cast<double>(memory_limit());
+  const std::size_t set = g_limit.load();
+  // Why a recent reading: reading /proc/meminfo costs about 14 us here, and a plan_astar
+  // query on map 1 (about 0.65 ms) checked twice. A need of at most half of what was
+  // available less than a second ago passes on that reading; a larger one, or an older
+  // reading, reads the file again. A check is a snapshot either way: memory can go
+  // between it and the allocation.
+  if (!set) {
+    const std::int64_t now = std::chrono::steady_clock::now().time_since_epoch().count();
+    const std::int64_t second =
+        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::seconds(1)).count();
+    const std::int64_t at = g_reading_ticks.load(std::memory_order_relaxed);
+    if (at != 0 && now - at < second &&
+        need <= 0.5 * static_cast<double>(g_reading.load(std::memory_order_relaxed))) {
+      return;
+    }
+  }
+  double limit = 0.0;
+  if (set) {
+    limit = static_cast<double>(set);
+  } else {
+    const std::size_t available = available_bytes();
+    g_reading.store(available, std::memory_order_relaxed);
+    g_reading_ticks.store(std::chrono::steady_clock::now().time_since_epoch().count(),
+                          std::memory_order_relaxed);
+    limit = static_cast<double>(available);
+  }
   if (need > limit) {
     std::ostringstream msg;
     msg << what << " needs " << megabytes(need) << " for a " << rows << " x " << cols

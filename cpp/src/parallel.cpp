@@ -27,7 +27,13 @@ struct InTask {
   ~InTask() { t_in_task = false; }
 };
 
-int hardware_threads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+// Read once. Why: std::thread::hardware_concurrency reads /sys/devices/system/cpu/online
+// on every call (glibc), about 8.5 us here, and every parallel loop asked it: twice in
+// a plan_astar query on map 1, which takes about 0.65 ms.
+int hardware_threads() {
+  static const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return threads;
+}
 
 // Workers that live as long as the process. Why a pool: starting a thread costs tens
 // of microseconds, as much as a whole pass over a 400 x 600 grid. One loop at a time

@@ -25,6 +25,24 @@ TEST(Memory, RefusedBeforeAllocatingWithTheSizes) {
   EXPECT_NO_THROW(distance_transform(OccupancyArray::Zero(100, 100)));
 }
 
+// Without a set limit, small needs pass on a recent reading of the available memory; a
+// need beyond it is still refused (the reading is taken again), with the sizes.
+TEST(Memory, ARecentReadingPassesOnlySmallNeeds) {
+  set_memory_limit(0);
+  const std::size_t available = memory_limit();
+  EXPECT_NO_THROW(require_memory(10, 10, 8.0, "small"));  // takes or reuses a reading
+  EXPECT_NO_THROW(require_memory(10, 10, 8.0, "small"));
+  const double per_cell = 2.0 * static_cast<double>(available) / 100.0;  // twice what is free
+  try {
+    require_memory(10, 10, per_cell, "large");
+    FAIL() << "no exception";
+  } catch (const MemoryLimitExceeded& e) {
+    EXPECT_NE(std::string(e.what()).find("large needs"), std::string::npos) << e.what();
+  }
+  // Just over half of the reading: the file is read again, and it fits.
+  EXPECT_NO_THROW(require_memory(10, 10, 0.51 * static_cast<double>(available) / 100.0, "half"));
+}
+
 #if defined(__linux__)
 // The VmFlags of the mapping that holds `address`, from /proc/self/smaps ("" if none).
 std::string vm_flags_at(const void* address) {

@@ -25,7 +25,7 @@ void advise_huge_pages(void* data, std::size_t bytes);
 /// An uninitialised rows x cols field whose pages come huge where the kernel allows (for arrays filled completely).
 FieldArray dense_field(Index rows, Index cols);
 
-/// Throws MemoryLimitExceeded naming `what`, the grid and the sizes unless rows * cols * bytes_per_cell fits the limit.
+/// Throws MemoryLimitExceeded naming `what`, the grid and the sizes unless rows * cols * bytes_per_cell fits the limit (without a set limit, a need of at most half of a reading under a second old passes on it).
 void require_memory(Index rows, Index cols, double bytes_per_cell, const char* what);
 
 }  // namespace hapf
