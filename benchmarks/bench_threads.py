@@ -4,8 +4,12 @@
 
 For plan_hybrid, plan_astar (on the Table 2 total field) and distance_transform on the
 paper's map 1 at x1 and x2 (as in bench_peers.py): the wall time of 16 calls (32 for the
-transform) on a pool of 1 thread and on a pool of 2, alternating, medians of 5 rounds.
-The ratio is the 1-thread time over the 2-thread time: 2.0 would be perfect scaling.
+transform) on a pool of 1 thread and on a pool of 2, alternating, over 9 rounds. The
+speed-up is the 1-thread time over the 2-thread time, round by round, and its median:
+2.0 would be perfect scaling. Why paired: on this project's 2-core host the second
+core's speed moved from minute to minute (two processes of the same transform ran at
+the same speed, then one at half of it, in consecutive runs), and a ratio of two
+medians taken at different moments mixed those states.
 hapf's own thread pool is left at its default (one thread per core): that is issue 15's
 figure.
 
@@ -38,7 +42,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_peers import problem, write_results
 
 
-def speedup(fn: Callable[[], Any], runs: int, rounds: int = 5) -> dict[str, float]:
+def speedup(fn: Callable[[], Any], runs: int, rounds: int = 9) -> dict[str, float]:
     """Median wall times of ``runs`` calls on 1 and on 2 threads, with hapf's pool at its
     default and with it off (``set_num_threads(1)``), the four interleaved round by round."""
     settings = {"default": 0, "serial": 1}
@@ -61,13 +65,17 @@ def speedup(fn: Callable[[], Any], runs: int, rounds: int = 5) -> dict[str, floa
         finally:
             hapf.set_num_threads(0)
     m = {key: statistics.median(ts) for key, ts in times.items()}
-    p = m["serial", 1] / m["default", 1]
+
+    def paired(a: tuple[str, int], b: tuple[str, int]) -> float:
+        return statistics.median(x / y for x, y in zip(times[a], times[b]))
+
+    p = paired(("serial", 1), ("default", 1))
     return {"one_thread_s": m["default", 1], "two_threads_s": m["default", 2],
-            "speedup": m["default", 1] / m["default", 2],
+            "speedup": paired(("default", 1), ("default", 2)),
             "serial_one_thread_s": m["serial", 1], "serial_two_threads_s": m["serial", 2],
-            "serial_speedup": m["serial", 1] / m["serial", 2],
+            "serial_speedup": paired(("serial", 1), ("serial", 2)),
             "lone_caller_p": p, "bound": 2.0 / p,
-            "two_threads_default_over_serial": m["default", 2] / m["serial", 2]}
+            "two_threads_default_over_serial": paired(("default", 2), ("serial", 2))}
 
 
 def calls(scale: int) -> dict[str, tuple[Callable[[], Any], int]]:
@@ -88,7 +96,8 @@ def main() -> int:
         for name, (fn, runs) in calls(scale).items():
             rows.append({"scale": scale, "call": name, "runs": runs, **speedup(fn, runs)})
     lines = ["# Two Python threads against one", "",
-             "Medians of 5 alternating rounds (benchmarks/bench_threads.py). Issue 15's figure is",
+             "9 alternating rounds (benchmarks/bench_threads.py): times are medians, ratios",
+             "medians of the rounds' ratios. Issue 15's figure is",
              "the speed-up with default settings; the serial columns are the same calls with",
              "`set_num_threads(1)`, in the same rounds. p is a lone caller's gain from the pool,",
              "2 / p the most two serial callers can gain over it, and the last column two",

@@ -14,7 +14,9 @@ void bind_parallel(py::module_& m) {
       },
       py::arg("threads"),
       "Threads that one call's grid passes (distance transform, fields) may use; 0, the default, "
-      "means one per hardware thread. Calls from several Python threads run in parallel anyway: "
+      "means one per hardware thread, except that a distance transform of a map below 2 Mi cells "
+      "then runs on its caller's thread, leaving the other cores to concurrent callers (a set "
+      "count uses them from 32k cells). Calls from several Python threads run in parallel anyway: "
       "every call that loops over a grid releases the GIL.");
   m.def(
       "set_memory_limit",

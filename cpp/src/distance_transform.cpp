@@ -361,9 +361,21 @@ BandSeeds& thread_seeds(size_t cells) {
   return seeds;
 }
 
-// The transform's rows [row0, row1) into out's rows 0.. (all rows by default).
+// Whole maps below this many cells are transformed on the caller's thread unless
+// set_num_threads set a count. Why: a lone caller's pool cannot foresee a second caller,
+// and where it took both cores two Python threads gained 1.01x to 1.04x over one on
+// map 1 at x1 and x2 (bench_threads.py), against 1.94x to 1.98x serially. Serial, the
+// transform of map 1 at x1 and x2 (240k and 960k cells) took 0.66x to 0.67x OpenCV's
+// time on two threads (/tmp/edt_conf.py); above 2 Mi cells a lone caller's gain from a
+// second core (1.8x at x8) is kept. Why whole maps only: distance_transform_rows_into
+// repairs windows of a changing map (dynamic_map.cpp), a control loop's latency, not
+// independent plans side by side.
+constexpr Index kSerialCells = Index{1} << 21;
+
+// The transform's rows [row0, row1) into out's rows 0.. (all rows by default); `whole`:
+// a whole-map transform, serial below kSerialCells while the thread count is automatic.
 template <typename T>
-void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, Index row0 = 0,
+void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, bool whole, Index row0 = 0,
                Index row1 = -1) {
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
@@ -373,8 +385,10 @@ void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, Index row0 
   const auto cells = static_cast<size_t>(bands * cols);
   BandSeeds& seeds = thread_seeds(cells);
   // Bands are independent in step 1a and in 1c with step 2: each splits across threads.
-  // The grain keeps a thread's share at 32k cells or more.
-  const Index grain = std::max<Index>(1, (Index{1} << 15) / (band * cols));
+  // The grain keeps a thread's share at 32k cells or more; a whole map below kSerialCells
+  // runs on its caller's thread while the thread count is automatic.
+  const bool serial = whole && num_threads_automatic() && rows * cols < kSerialCells;
+  const Index grain = serial ? bands : std::max<Index>(1, (Index{1} << 15) / (band * cols));
   parallel_for(bands, grain, [&](Index b0, Index b1) {
     for (Index b = b0; b < b1; ++b) {
       band_obstacle_rows(occupancy, b * band, std::min(rows, (b + 1) * band),
@@ -411,9 +425,9 @@ void distance_transform_into(OccupancyView occupancy, Eigen::Ref<FieldArray> out
   }
   require_scratch_memory(occupancy);
   if (occupancy.rows() < kInt16Rows) {
-    transform<std::int16_t>(occupancy, out);
+    transform<std::int16_t>(occupancy, out, true);
   } else {
-    transform<std::int32_t>(occupancy, out);
+    transform<std::int32_t>(occupancy, out, true);
   }
 }
 
@@ -429,9 +443,9 @@ void distance_transform_rows_into(OccupancyView occupancy, Index row0, Index row
   }
   require_scratch_memory(occupancy);
   if (occupancy.rows() < kInt16Rows) {
-    transform<std::int16_t>(occupancy, out, row0, row1);
+    transform<std::int16_t>(occupancy, out, false, row0, row1);
   } else {
-    transform<std::int32_t>(occupancy, out, row0, row1);
+    transform<std::int32_t>(occupancy, out, false, row0, row1);
   }
 }
 

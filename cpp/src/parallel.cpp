@@ -189,6 +189,8 @@ void set_num_threads(int threads) {
   g_threads = threads;
 }
 
+bool num_threads_automatic() { return g_threads.load() == 0; }
+
 int num_threads(Index work, Index grain) {
   int limit = g_threads.load();
   if (limit == 0) limit = hardware_threads();

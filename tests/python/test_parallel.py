@@ -15,16 +15,22 @@ def _child(queue):
 
 def test_fork_after_the_thread_pool_started_does_not_hang():
     # Regression: a forked child inherited the pool's state without its threads and waited
-    # forever in its first parallel loop (multiprocessing forks on Linux).
+    # forever in its first parallel loop (multiprocessing forks on Linux). A set count,
+    # because with the automatic one a map this small is transformed serially; the child
+    # inherits it, so its first loop uses the pool too.
     occ = hapf.paper_map(1).occupancy
-    expected = float(hapf.distance_transform(occ).sum())  # the pool is running now
-    ctx = multiprocessing.get_context("fork")
-    queue = ctx.Queue()
-    child = ctx.Process(target=_child, args=(queue,))
-    child.start()
-    child.join(timeout=60)
-    assert child.exitcode == 0, "child hung or failed"
-    assert queue.get(timeout=5) == expected
+    hapf.set_num_threads(2)
+    try:
+        expected = float(hapf.distance_transform(occ).sum())  # the pool is running now
+        ctx = multiprocessing.get_context("fork")
+        queue = ctx.Queue()
+        child = ctx.Process(target=_child, args=(queue,))
+        child.start()
+        child.join(timeout=60)
+        assert child.exitcode == 0, "child hung or failed"
+        assert queue.get(timeout=5) == expected
+    finally:
+        hapf.set_num_threads(0)
 
 
 def test_results_do_not_depend_on_the_thread_count(rng):

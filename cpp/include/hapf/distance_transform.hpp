@@ -13,7 +13,7 @@ namespace hapf {
 /// Bytes per cell a distance transform allocates at most on maps of 64 rows or more and up to 65536 columns (8.7 on the paper's map 1): the float64 output and its scratch (a band of column distances per thread, 8 bytes per band and column).
 constexpr double kDistanceBytesPerCell = 12.5;
 
-/// Distance in cells from each cell centre to the nearest obstacle centre; 0 on obstacles, +inf everywhere without obstacles.
+/// Distance in cells from each cell centre to the nearest obstacle centre; 0 on obstacles, +inf everywhere without obstacles (on the caller's thread below 2 Mi cells unless set_num_threads set a count).
 FieldArray distance_transform(OccupancyView occupancy);
 
 /// The same transform written into `out`, which must have the occupancy's shape.

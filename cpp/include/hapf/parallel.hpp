@@ -7,8 +7,10 @@
 
 namespace hapf {
 
-/// Threads that grid passes use; 0 (the default) means one per hardware thread.
+/// Threads that grid passes use; 0 (the default) means one per hardware thread (a distance transform of a small map then runs serially: distance_transform.cpp).
 void set_num_threads(int threads);
+/// True while no thread count is set (set_num_threads(0), the default).
+bool num_threads_automatic();
 /// The threads a pass over `work` items of `grain` each may use (at least 1).
 int num_threads(Index work, Index grain);
 
