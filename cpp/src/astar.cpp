@@ -144,6 +144,11 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
   const auto push = [&](double f, double g, Index cell) {
     open.push(open_entry(f, g, static_cast<std::uint32_t>(cell)));
   };
+  // Rows of a distance still being computed are made final before the search reads them:
+  // a cell's neighbours lie in its own row and the two beside it.
+  BandedDistanceTransform* const gate = row_gate_;
+  const Index rows = rows_;
+  if (gate) gate->ensure_row(start_id / cols);
   // The start's potential is read by the trapezoid model; the others' as they are reached.
   const double u_start = u_at(start_id, start_id / cols, start_id % cols);
   if (!(u_start >= 0.0 && u_start < kInf)) throw_bad_potential(u_start, start_id, cols);
@@ -175,6 +180,10 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
     // several times cheaper than a 64-bit one.
     const Index r = cur32 / static_cast<std::uint32_t>(cols);
     const Index c = cur - r * cols;
+    if (gate) {  // row r was made final when this cell was first read
+      if (r > 0) gate->ensure_row(r - 1);
+      if (r + 1 < rows) gate->ensure_row(r + 1);
+    }
     const double u_here = u_at(cur, r, c);
     const double g_here = g_at[cur];
     graph.for_each_successor(cur, r, c, [&](int k, Index next, Index nr, Index nc) {

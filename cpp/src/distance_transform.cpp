@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #if defined(__SSE2__)
@@ -372,6 +373,47 @@ BandSeeds& thread_seeds(size_t cells) {
 // independent plans side by side.
 constexpr Index kSerialCells = Index{1} << 21;
 
+// Steps 1a and 1b: the seeds of every band, for bands of `band` rows.
+template <typename T>
+void compute_seeds(OccupancyView occupancy, Index band, Index grain, BandSeeds& seeds) {
+  const Index rows = occupancy.rows();
+  const Index cols = occupancy.cols();
+  const Index bands = (rows + band - 1) / band;
+  parallel_for(bands, grain, [&](Index b0, Index b1) {
+    for (Index b = b0; b < b1; ++b) {
+      band_obstacle_rows(occupancy, b * band, std::min(rows, (b + 1) * band),
+                         seeds.first.data() + b * cols, seeds.last.data() + b * cols);
+    }
+  });
+  band_seeds<T>(rows, cols, band, seeds.first.data(), seeds.last.data());
+}
+
+// Step 1c with step 2 for band b: its column distances into this thread's scratch, then
+// the envelopes of its rows in [row0, row1) into out's rows from row0 on.
+template <typename T>
+void transform_band(OccupancyView occupancy, const BandSeeds& seeds, Index band, Index b,
+                    Index row0, Index row1, Eigen::Ref<FieldArray>& out, RowEnvelope& envelope) {
+  const Index rows = occupancy.rows();
+  const Index cols = occupancy.cols();
+  T* g = thread_scratch().get<T>(static_cast<size_t>(band * cols));
+  const Index r0 = b * band;
+  const Index r1 = std::min(rows, r0 + band);
+  band_column_pass(occupancy, r0, r1, seeds.last.data() + b * cols, seeds.first.data() + b * cols, g);
+  envelope.set_columns(g, cols);
+  // A row of a row-major array is contiguous, whatever the outer stride.
+  for (Index r = std::max(r0, row0); r < std::min(r1, row1); ++r) {
+    envelope.transform(g + (r - r0) * cols, &out(r - row0, 0), cols);
+  }
+}
+
+// The grain of the bands' loops: a thread's share at 32k cells or more.
+Index band_grain(Index band, Index cols) { return std::max<Index>(1, (Index{1} << 15) / (band * cols)); }
+
+// True when a whole map of rows x cols is transformed on the caller's thread alone.
+bool whole_map_serial(Index rows, Index cols) {
+  return (num_threads_automatic() && rows * cols < kSerialCells) || num_threads(rows * cols, Index{1} << 15) <= 1;
+}
+
 // The transform's rows [row0, row1) into out's rows 0.. (all rows by default); `whole`:
 // a whole-map transform, serial below kSerialCells while the thread count is automatic.
 template <typename T>
@@ -382,36 +424,18 @@ void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, bool whole,
   if (row1 < 0) row1 = rows;
   const Index band = band_rows<T>(rows, cols);
   const Index bands = (rows + band - 1) / band;
-  const auto cells = static_cast<size_t>(bands * cols);
-  BandSeeds& seeds = thread_seeds(cells);
+  BandSeeds& seeds = thread_seeds(static_cast<size_t>(bands * cols));
   // Bands are independent in step 1a and in 1c with step 2: each splits across threads.
-  // The grain keeps a thread's share at 32k cells or more; a whole map below kSerialCells
-  // runs on its caller's thread while the thread count is automatic.
   const bool serial = whole && num_threads_automatic() && rows * cols < kSerialCells;
-  const Index grain = serial ? bands : std::max<Index>(1, (Index{1} << 15) / (band * cols));
-  parallel_for(bands, grain, [&](Index b0, Index b1) {
-    for (Index b = b0; b < b1; ++b) {
-      band_obstacle_rows(occupancy, b * band, std::min(rows, (b + 1) * band),
-                         seeds.first.data() + b * cols, seeds.last.data() + b * cols);
-    }
-  });
-  band_seeds<T>(rows, cols, band, seeds.first.data(), seeds.last.data());
+  const Index grain = serial ? bands : band_grain(band, cols);
+  compute_seeds<T>(occupancy, band, grain, seeds);
   // Only the bands that hold rows of [row0, row1).
   const Index b_first = row0 / band;
   const Index b_end = (row1 + band - 1) / band;
   parallel_for(b_end - b_first, grain, [&](Index i0, Index i1) {
     RowEnvelope envelope(cols);
-    T* g = thread_scratch().get<T>(static_cast<size_t>(band * cols));
     for (Index b = b_first + i0; b < b_first + i1; ++b) {
-      const Index r0 = b * band;
-      const Index r1 = std::min(rows, r0 + band);
-      band_column_pass(occupancy, r0, r1, seeds.last.data() + b * cols,
-                       seeds.first.data() + b * cols, g);
-      envelope.set_columns(g, cols);
-      // A row of a row-major array is contiguous, whatever the outer stride.
-      for (Index r = std::max(r0, row0); r < std::min(r1, row1); ++r) {
-        envelope.transform(g + (r - r0) * cols, &out(r - row0, 0), cols);
-      }
+      transform_band<T>(occupancy, seeds, band, b, row0, row1, out, envelope);
     }
   });
 }
@@ -457,6 +481,110 @@ FieldArray distance_transform(OccupancyView occupancy) {
   FieldArray out = dense_field(occupancy.rows(), occupancy.cols());
   distance_transform_into(occupancy, out);
   return out;
+}
+
+struct BandedDistanceTransform::Impl {
+  Impl(OccupancyView occ, Eigen::Ref<FieldArray> o) : occupancy(occ), out(o) {}
+  OccupancyView occupancy;
+  Eigen::Ref<FieldArray> out;
+  bool wide = false;              // int32 column distances (maps of kInt16Rows rows or more)
+  BandSeeds* seeds = nullptr;     // the constructing thread's (thread_seeds), read by all
+  Index band = 1;
+
+  void compute(Index b) {
+    // One envelope per thread, kept: a band is a small piece of work at x8 (130k cells).
+    thread_local std::unique_ptr<RowEnvelope> envelope;
+    thread_local Index envelope_cols = -1;
+    const Index cols = occupancy.cols();
+    if (envelope_cols != cols) {
+      envelope.reset();
+      envelope_cols = -1;
+      envelope = std::make_unique<RowEnvelope>(cols);
+      envelope_cols = cols;
+    }
+    if (wide) {
+      transform_band<std::int32_t>(occupancy, *seeds, band, b, 0, occupancy.rows(), out, *envelope);
+    } else {
+      transform_band<std::int16_t>(occupancy, *seeds, band, b, 0, occupancy.rows(), out, *envelope);
+    }
+  }
+};
+
+bool BandedDistanceTransform::runs_in_parallel(OccupancyView occupancy) {
+  return !whole_map_serial(occupancy.rows(), occupancy.cols());
+}
+
+BandedDistanceTransform::BandedDistanceTransform(OccupancyView occupancy, Eigen::Ref<FieldArray> out)
+    : impl_(std::make_unique<Impl>(occupancy, out)) {
+  require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
+  if (out.rows() != occupancy.rows() || out.cols() != occupancy.cols()) {
+    throw std::invalid_argument("BandedDistanceTransform: output shape differs from occupancy shape");
+  }
+  require_scratch_memory(occupancy);
+  const Index rows = occupancy.rows();
+  const Index cols = occupancy.cols();
+  impl_->wide = rows >= kInt16Rows;
+  band_ = impl_->wide ? band_rows<std::int32_t>(rows, cols) : band_rows<std::int16_t>(rows, cols);
+  bands_ = (rows + band_ - 1) / band_;
+  impl_->band = band_;
+  impl_->seeds = &thread_seeds(static_cast<size_t>(bands_ * cols));
+  if (impl_->wide) {
+    compute_seeds<std::int32_t>(occupancy, band_, band_grain(band_, cols), *impl_->seeds);
+  } else {
+    compute_seeds<std::int16_t>(occupancy, band_, band_grain(band_, cols), *impl_->seeds);
+  }
+  state_.reset(new std::atomic<std::uint8_t>[static_cast<size_t>(bands_)]);
+  for (Index b = 0; b < bands_; ++b) state_[static_cast<size_t>(b)].store(kFree, std::memory_order_relaxed);
+}
+
+BandedDistanceTransform::~BandedDistanceTransform() {
+  // Another thread may still be writing a band it claimed (after this thread's error).
+  for (Index b = 0; b < bands_; ++b) {
+    while (state_[static_cast<size_t>(b)].load(std::memory_order_acquire) == kClaimed) {
+      std::this_thread::yield();
+    }
+  }
+}
+
+bool BandedDistanceTransform::compute_if_free(Index b) {
+  std::atomic<std::uint8_t>& state = state_[static_cast<size_t>(b)];
+  std::uint8_t expected = kFree;
+  if (!state.compare_exchange_strong(expected, kClaimed, std::memory_order_acq_rel)) return false;
+  try {
+    impl_->compute(b);
+  } catch (...) {
+    state.store(kFailed, std::memory_order_release);
+    throw;
+  }
+  // Release: a thread that reads kDone sees every value the band wrote.
+  state.store(kDone, std::memory_order_release);
+  return true;
+}
+
+void BandedDistanceTransform::wait_for(Index b) const {
+  const std::atomic<std::uint8_t>& state = state_[static_cast<size_t>(b)];
+  std::uint8_t now = state.load(std::memory_order_acquire);
+  while (now == kClaimed) {
+    std::this_thread::yield();
+    now = state.load(std::memory_order_acquire);
+  }
+  if (now == kFailed) throw std::runtime_error("distance transform: a band failed on another thread");
+}
+
+void BandedDistanceTransform::ensure_band(Index b) {
+  if (!compute_if_free(b)) wait_for(b);
+}
+
+void BandedDistanceTransform::complete(Index near, bool farthest_first) {
+  const Index home = std::clamp<Index>(near / band_, 0, bands_ - 1);
+  const Index reach = std::max(home, bands_ - 1 - home);
+  // Outward from the band of `near` (below it, then above it, alternately), or inward.
+  for (Index i = 0; i <= reach; ++i) {
+    const Index d = farthest_first ? reach - i : i;
+    if (home + d < bands_) compute_if_free(home + d);
+    if (d > 0 && home - d >= 0) compute_if_free(home - d);
+  }
+  for (Index b = 0; b < bands_; ++b) wait_for(b);
 }
 
 }  // namespace hapf

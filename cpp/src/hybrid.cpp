@@ -4,6 +4,7 @@
 #include "hapf/field_pool.hpp"
 #include "hapf/heuristics.hpp"
 #include "hapf/memory.hpp"
+#include "hapf/parallel.hpp"
 
 #include <utility>
 
@@ -43,18 +44,43 @@ HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell&
   // field is not built: the search computes U where it reads it, from the distance, with
   // the field's own arithmetic (CellPotential), so the costs are the field's bit for bit.
   FieldArray distance = pooled_field(occupancy.rows(), occupancy.cols());
-  distance_transform_into(occupancy, distance);
   const bool total = potential == HybridPotential::TOTAL;
-  // Lines 5-16: A* on the field, the distance transform reused for the metrics. On the
-  // total field the attractive part bounds the cost to go (heuristics.hpp).
-  OccupancyArray occ_storage;
-  const OccupancyMap occ = packed_view(occupancy, occ_storage);
-  AStarPlanner planner(occ, FieldMap(distance.data(), distance.rows(), distance.cols()),
-                       CellPotential(goal, field_params, total), astar_params);
   const Heuristic heuristic = total ? Heuristic::attractive_bound(field_params.attractive_gain)
                                     : Heuristic::grid_distance();
+  OccupancyArray occ_storage;
+  const OccupancyMap occ = packed_view(occupancy, occ_storage);
+  const FieldMap distance_map(distance.data(), distance.rows(), distance.cols());
+  const CellPotential cell_potential(goal, field_params, total);
   HybridResult result;
-  static_cast<AStarResult&>(result) = planner.plan(start, goal, heuristic);
+  if (BandedDistanceTransform::runs_in_parallel(occupancy)) {
+    // The search overlaps the transform: it makes each row final as it reaches it (on
+    // its own thread unless a pool thread got there first), while a pool thread computes
+    // the bands from the farthest from the start's inward, away from the search, so
+    // that the search seldom waits for a band; both finish the rest. Why: the search is
+    // a third of a plan at x8 and ran on one core while the other idled. The metrics
+    // read the whole transform, so they come after it.
+    BandedDistanceTransform bands(occupancy, distance);
+    AStarParams search_params = astar_params;
+    search_params.compute_metrics = false;
+    AStarPlanner planner(occ, distance_map, cell_potential, search_params);
+    planner.set_row_gate(&bands);
+    run_both(
+        [&] {
+          static_cast<AStarResult&>(result) = planner.plan(start, goal, heuristic);
+          bands.complete(start.row);
+        },
+        [&] { bands.complete(start.row, true); });
+    planner.set_row_gate(nullptr);
+    if (astar_params.compute_metrics && result.status == PlanStatus::REACHED) {
+      result.metrics = planner.metrics_of(result.path);
+    }
+  } else {
+    distance_transform_into(occupancy, distance);
+    // Lines 5-16: A* on the field, the distance transform reused for the metrics. On the
+    // total field the attractive part bounds the cost to go (heuristics.hpp).
+    AStarPlanner planner(occ, distance_map, cell_potential, astar_params);
+    static_cast<AStarResult&>(result) = planner.plan(start, goal, heuristic);
+  }
   result.distance = std::move(distance);
   result.field_params = field_params;
   result.goal = goal;

@@ -1,5 +1,7 @@
 #include "hapf/distance_transform.hpp"
 
+#include "hapf/parallel.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +9,8 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace hapf {
 namespace {
@@ -97,6 +101,52 @@ TEST(DistanceTransform, WallsBlocksAndFreeColumnsMatchBruteForceExactly) {
       }
     }
   }
+}
+
+// Rows made final one at a time, in any order, by two threads at once, then the rest:
+// every row equals the whole transform's, the band seams and an int32 map included.
+TEST(DistanceTransform, BandsOnDemandFromTwoThreadsEqualTheWholeTransform) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const auto& shape : {std::pair<Index, Index>{333, 257}, {1000, 40}, {16500, 3}}) {
+    OccupancyArray occ(shape.first, shape.second);
+    for (Index i = 0; i < occ.size(); ++i) occ.data()[i] = unit(rng) < 0.02 ? 1 : 0;
+    const FieldArray want = distance_transform(occ);
+    FieldArray got = FieldArray::Constant(occ.rows(), occ.cols(), -1.0);
+    {
+      BandedDistanceTransform bands(occ, got);
+      std::vector<Index> order(static_cast<size_t>(occ.rows()));
+      for (Index r = 0; r < occ.rows(); ++r) order[static_cast<size_t>(r)] = r;
+      std::shuffle(order.begin(), order.end(), rng);
+      std::thread other([&] { bands.complete(occ.rows() / 2, true); });
+      Index early = -1;  // a row that was not final when ensure_row returned
+      for (size_t i = 0; i < order.size() / 3 && early < 0; ++i) {
+        const Index r = order[i];
+        bands.ensure_row(r);
+        // Final as soon as ensure_row returns, whoever computed it.
+        if (!(got.row(r) == want.row(r)).all()) early = r;
+      }
+      bands.complete(0);
+      other.join();
+      EXPECT_EQ(early, -1) << "row " << early << " read before it was final";
+    }
+    SCOPED_TRACE(testing::Message() << occ.rows() << " x " << occ.cols());
+    for (Index r = 0; r < occ.rows(); ++r) {
+      for (Index c = 0; c < occ.cols(); ++c) ASSERT_EQ(got(r, c), want(r, c)) << r << "," << c;
+    }
+  }
+}
+
+TEST(DistanceTransform, BandsOnDemandCheckTheOutputShape) {
+  const OccupancyArray occ = OccupancyArray::Zero(10, 10);
+  FieldArray wrong(10, 9);
+  EXPECT_THROW(BandedDistanceTransform(occ, wrong), std::invalid_argument);
+  set_num_threads(1);
+  EXPECT_FALSE(BandedDistanceTransform::runs_in_parallel(OccupancyArray::Zero(1000, 1000)));
+  set_num_threads(0);
+  EXPECT_FALSE(BandedDistanceTransform::runs_in_parallel(OccupancyArray::Zero(1000, 1000)));
+  EXPECT_TRUE(BandedDistanceTransform::runs_in_parallel(OccupancyArray::Zero(1500, 1500)) ==
+              (num_threads(1500 * 1500, 1) > 1));
 }
 
 TEST(DistanceTransform, NoObstacleIsInfiniteEverywhere) {

@@ -35,6 +35,8 @@
 
 namespace hapf {
 
+class BandedDistanceTransform;
+
 /// The parameters of AStarParams: X(type, name, default, rule, doc) each (params.hpp).
 #define HAPF_ASTAR_PARAMS(X)                                                                      \
   HAPF_GRID_GRAPH_PARAMS(X)                                                                       \
@@ -89,6 +91,8 @@ class AStarPlanner {
   const AStarParams& params() const { return params_; }
   /// Replaces the parameters (validated).
   void set_params(const AStarParams& params);
+  /// The distance the potential is computed from becomes final row by row through `gate` as the search reaches the rows (plan_hybrid); nullptr, the default: it is final already.
+  void set_row_gate(BandedDistanceTransform* gate) { row_gate_ = gate; }
   /// Rows of the map.
   Index rows() const { return rows_; }
   /// Columns of the map.
@@ -114,6 +118,7 @@ class AStarPlanner {
   AStarParams params_;
   Index rows_;
   Index cols_;
+  BandedDistanceTransform* row_gate_ = nullptr;
   // Search state. stamp[i] is 2 * generation once cell i is on the open list and
   // 2 * generation + 1 once it is expanded; any other value means "not seen in this
   // query", so buffers need no clearing between queries. g and from (the move that
