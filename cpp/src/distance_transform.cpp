@@ -151,7 +151,7 @@ void band_column_pass(OccupancyView occupancy, Index r0, Index r1, const std::in
 //   for every v < q, so the samples left of a run of obstacles [q, e) are read off, the
 //   run is zeros, and the envelope restarts with the parabola at e - 1 alone. Why: each
 //   obstacle cell was a push and a one-sample segment; on map 1 a quarter of the cells
-//   are obstacles, and the row pass took 0.83 to 0.85 of its time without them.
+//   are obstacles, and with the runs the row pass took 0.83 to 0.85 of its time before.
 class RowEnvelope {
  public:
   explicit RowEnvelope(Index n) : v_(n), f_(n), a_(n), z_(n + 1) { columns_.reserve(n); }
@@ -355,8 +355,15 @@ struct BandSeeds {
   std::vector<std::int32_t> last;
 };
 
-BandSeeds& thread_seeds(size_t cells) {
+// The calling thread's kept seeds, as they are.
+BandSeeds& thread_seeds_slot() {
   thread_local BandSeeds seeds;
+  return seeds;
+}
+
+// The same, sized for `cells` bands times columns.
+BandSeeds& thread_seeds(size_t cells) {
+  BandSeeds& seeds = thread_seeds_slot();
   seeds.first.resize(cells);
   seeds.last.resize(cells);
   return seeds;
@@ -487,8 +494,11 @@ struct BandedDistanceTransform::Impl {
   Impl(OccupancyView occ, Eigen::Ref<FieldArray> o) : occupancy(occ), out(o) {}
   OccupancyView occupancy;
   Eigen::Ref<FieldArray> out;
-  bool wide = false;              // int32 column distances (maps of kInt16Rows rows or more)
-  BandSeeds* seeds = nullptr;     // the constructing thread's (thread_seeds), read by all
+  bool wide = false;  // int32 column distances (maps of kInt16Rows rows or more)
+  // Taken from the constructing thread's kept seeds and handed back by the destructor:
+  // every thread reads them, and a transform that the constructing thread ran meanwhile
+  // would have overwritten the kept ones.
+  BandSeeds seeds;
   Index band = 1;
 
   void compute(Index b) {
@@ -503,9 +513,9 @@ struct BandedDistanceTransform::Impl {
       envelope_cols = cols;
     }
     if (wide) {
-      transform_band<std::int32_t>(occupancy, *seeds, band, b, 0, occupancy.rows(), out, *envelope);
+      transform_band<std::int32_t>(occupancy, seeds, band, b, 0, occupancy.rows(), out, *envelope);
     } else {
-      transform_band<std::int16_t>(occupancy, *seeds, band, b, 0, occupancy.rows(), out, *envelope);
+      transform_band<std::int16_t>(occupancy, seeds, band, b, 0, occupancy.rows(), out, *envelope);
     }
   }
 };
@@ -527,11 +537,11 @@ BandedDistanceTransform::BandedDistanceTransform(OccupancyView occupancy, Eigen:
   band_ = impl_->wide ? band_rows<std::int32_t>(rows, cols) : band_rows<std::int16_t>(rows, cols);
   bands_ = (rows + band_ - 1) / band_;
   impl_->band = band_;
-  impl_->seeds = &thread_seeds(static_cast<size_t>(bands_ * cols));
+  impl_->seeds = std::move(thread_seeds(static_cast<size_t>(bands_ * cols)));
   if (impl_->wide) {
-    compute_seeds<std::int32_t>(occupancy, band_, band_grain(band_, cols), *impl_->seeds);
+    compute_seeds<std::int32_t>(occupancy, band_, band_grain(band_, cols), impl_->seeds);
   } else {
-    compute_seeds<std::int16_t>(occupancy, band_, band_grain(band_, cols), *impl_->seeds);
+    compute_seeds<std::int16_t>(occupancy, band_, band_grain(band_, cols), impl_->seeds);
   }
   state_.reset(new std::atomic<std::uint8_t>[static_cast<size_t>(bands_)]);
   for (Index b = 0; b < bands_; ++b) state_[static_cast<size_t>(b)].store(kFree, std::memory_order_relaxed);
@@ -544,6 +554,7 @@ BandedDistanceTransform::~BandedDistanceTransform() {
       std::this_thread::yield();
     }
   }
+  thread_seeds_slot() = std::move(impl_->seeds);  // kept for this thread's next transform
 }
 
 bool BandedDistanceTransform::compute_if_free(Index b) {

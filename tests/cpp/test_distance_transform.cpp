@@ -115,6 +115,10 @@ TEST(DistanceTransform, BandsOnDemandFromTwoThreadsEqualTheWholeTransform) {
     FieldArray got = FieldArray::Constant(occ.rows(), occ.cols(), -1.0);
     {
       BandedDistanceTransform bands(occ, got);
+      // Another transform on this thread meanwhile leaves the bands' seeds alone.
+      OccupancyArray other_map = OccupancyArray::Zero(97, 31);
+      other_map(50, 7) = 1;
+      EXPECT_EQ(distance_transform(other_map)(50, 9), 2.0);
       std::vector<Index> order(static_cast<size_t>(occ.rows()));
       for (Index r = 0; r < occ.rows(); ++r) order[static_cast<size_t>(r)] = r;
       std::shuffle(order.begin(), order.end(), rng);

@@ -33,7 +33,7 @@ void distance_transform_rows_into(OccupancyView occupancy, Index row0, Index row
 /// known and a pool thread computes the bands it has not reached yet.
 class BandedDistanceTransform {
  public:
-  /// Computes the bands' seeds (steps 1a and 1b) of `occupancy` for `out` (its shape; both alive while this is); no row of `out` is final yet.
+  /// Computes the bands' seeds (steps 1a and 1b) of `occupancy` for `out` (its shape; both alive while this is); no row of `out` is final yet. Throws std::invalid_argument on a shape mismatch.
   BandedDistanceTransform(OccupancyView occupancy, Eigen::Ref<FieldArray> out);
   /// Waits for bands other threads are computing (every row final, or a band failed).
   ~BandedDistanceTransform();
