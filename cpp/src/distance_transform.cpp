@@ -413,12 +413,16 @@ void transform_band(OccupancyView occupancy, const BandSeeds& seeds, Index band,
   }
 }
 
-// The grain of the bands' loops: a thread's share at 32k cells or more.
-Index band_grain(Index band, Index cols) { return std::max<Index>(1, (Index{1} << 15) / (band * cols)); }
+// A thread's share of the bands' loops: 32k cells or more.
+constexpr Index kGrainCells = Index{1} << 15;
+
+// The grain of the bands' loops, in bands.
+Index band_grain(Index band, Index cols) { return std::max<Index>(1, kGrainCells / (band * cols)); }
 
 // True when a whole map of rows x cols is transformed on the caller's thread alone.
 bool whole_map_serial(Index rows, Index cols) {
-  return (num_threads_automatic() && rows * cols < kSerialCells) || num_threads(rows * cols, Index{1} << 15) <= 1;
+  return (num_threads_automatic() && rows * cols < kSerialCells) ||
+         num_threads(rows * cols, kGrainCells) <= 1;
 }
 
 // The transform's rows [row0, row1) into out's rows 0.. (all rows by default); `whole`:
@@ -433,8 +437,7 @@ void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, bool whole,
   const Index bands = (rows + band - 1) / band;
   BandSeeds& seeds = thread_seeds(static_cast<size_t>(bands * cols));
   // Bands are independent in step 1a and in 1c with step 2: each splits across threads.
-  const bool serial = whole && num_threads_automatic() && rows * cols < kSerialCells;
-  const Index grain = serial ? bands : band_grain(band, cols);
+  const Index grain = whole && whole_map_serial(rows, cols) ? bands : band_grain(band, cols);
   compute_seeds<T>(occupancy, band, grain, seeds);
   // Only the bands that hold rows of [row0, row1).
   const Index b_first = row0 / band;
