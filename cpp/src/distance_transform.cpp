@@ -323,6 +323,20 @@ Scratch& thread_scratch() {
   return scratch;
 }
 
+// The calling thread's row envelope for maps of `cols` columns, kept like the scratch:
+// the whole-map loops and BandedDistanceTransform take theirs from here.
+RowEnvelope& thread_envelope(Index cols) {
+  thread_local std::unique_ptr<RowEnvelope> envelope;
+  thread_local Index envelope_cols = -1;
+  if (envelope_cols != cols) {
+    envelope.reset();  // release first: never hold two
+    envelope_cols = -1;
+    envelope = std::make_unique<RowEnvelope>(cols);
+    envelope_cols = cols;
+  }
+  return *envelope;
+}
+
 // Bytes per cell of a transform's scratch: the seeds (8 bytes per band and column) and
 // one band of column distances for each of up to two threads.
 template <typename T>
@@ -396,13 +410,15 @@ void compute_seeds(OccupancyView occupancy, Index band, Index grain, BandSeeds& 
 }
 
 // Step 1c with step 2 for band b: its column distances into this thread's scratch, then
-// the envelopes of its rows in [row0, row1) into out's rows from row0 on.
+// the envelopes of its rows in [row0, row1) into out's rows from row0 on, with this
+// thread's envelope.
 template <typename T>
 void transform_band(OccupancyView occupancy, const BandSeeds& seeds, Index band, Index b,
-                    Index row0, Index row1, Eigen::Ref<FieldArray>& out, RowEnvelope& envelope) {
+                    Index row0, Index row1, Eigen::Ref<FieldArray>& out) {
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
   T* g = thread_scratch().get<T>(static_cast<size_t>(band * cols));
+  RowEnvelope& envelope = thread_envelope(cols);
   const Index r0 = b * band;
   const Index r1 = std::min(rows, r0 + band);
   band_column_pass(occupancy, r0, r1, seeds.last.data() + b * cols, seeds.first.data() + b * cols, g);
@@ -443,9 +459,8 @@ void transform(OccupancyView occupancy, Eigen::Ref<FieldArray>& out, bool whole,
   const Index b_first = row0 / band;
   const Index b_end = (row1 + band - 1) / band;
   parallel_for(b_end - b_first, grain, [&](Index i0, Index i1) {
-    RowEnvelope envelope(cols);
     for (Index b = b_first + i0; b < b_first + i1; ++b) {
-      transform_band<T>(occupancy, seeds, band, b, row0, row1, out, envelope);
+      transform_band<T>(occupancy, seeds, band, b, row0, row1, out);
     }
   });
 }
@@ -505,20 +520,10 @@ struct BandedDistanceTransform::Impl {
   Index band = 1;
 
   void compute(Index b) {
-    // One envelope per thread, kept: a band is a small piece of work at x8 (130k cells).
-    thread_local std::unique_ptr<RowEnvelope> envelope;
-    thread_local Index envelope_cols = -1;
-    const Index cols = occupancy.cols();
-    if (envelope_cols != cols) {
-      envelope.reset();
-      envelope_cols = -1;
-      envelope = std::make_unique<RowEnvelope>(cols);
-      envelope_cols = cols;
-    }
     if (wide) {
-      transform_band<std::int32_t>(occupancy, seeds, band, b, 0, occupancy.rows(), out, *envelope);
+      transform_band<std::int32_t>(occupancy, seeds, band, b, 0, occupancy.rows(), out);
     } else {
-      transform_band<std::int16_t>(occupancy, seeds, band, b, 0, occupancy.rows(), out, *envelope);
+      transform_band<std::int16_t>(occupancy, seeds, band, b, 0, occupancy.rows(), out);
     }
   }
 };
