@@ -72,11 +72,18 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
     return;
   }
   require_memory(rows_, cols_, 13.0, "AStarPlanner");  // g (8), move (1), stamp (4)
+  // Why huge pages: an expansion reads three rows of g, stamp and the potential, and at
+  // 2400 columns a row of g is 19 KB, so the search's region of map 1 at x4 spans more
+  // 4 KiB pages than the TLB holds. With 2 MiB pages BM_AStarOneShot/4 took 12.7-12.9 ms
+  // against 13.0-13.9 ms (best of 5, 8 rounds with the binaries alternating, two runs),
+  // and plan_astar there 1.07x-1.09x pyastar2d's time against 1.13x-1.16x. Why only for a
+  // state kept as the spare: a huge page commits 2 MiB where the search touches a cell,
+  // and the kernel may compact memory to find it; a kept state pays that once per thread.
   const auto n = static_cast<size_t>(rows_ * cols_);
-  state_.g.reset(new double[n]);
-  state_.from.reset(new std::uint8_t[n]);
-  state_.stamp.reset(static_cast<std::uint32_t*>(std::calloc(n, sizeof(std::uint32_t))));
-  if (!state_.stamp) throw std::bad_alloc();
+  const bool huge = rows_ * cols_ <= kSpareCells;
+  state_.g = zeroed_array<double>(n, huge);
+  state_.from = zeroed_array<std::uint8_t>(n, huge);
+  state_.stamp = zeroed_array<std::uint32_t>(n, huge);
 }
 
 AStarPlanner::~AStarPlanner() {

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <new>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -57,8 +59,8 @@ std::string megabytes(double bytes) {
 // first plan took 117 to 439 ms against 160 to 171 ms. Why only blocks above 32 MiB:
 // glibc recycles a smaller one from its heap, without faults once warm, and advising
 // those made repeated plans at 1600 x 2400 slower (median 59 ms against 40 ms). And
-// only arrays that are filled completely: for a sparse one (the A* state) a huge page
-// would commit memory never used.
+// only arrays that are filled completely: for a sparse one a huge page would commit
+// memory never used (the A* state takes zeroed_block instead, astar.cpp says when).
 void advise_huge_pages(void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::size_t kFreshMappingBytes = std::size_t{32} << 20;
@@ -73,6 +75,47 @@ void advise_huge_pages(void* data, std::size_t bytes) {
   (void)data;
   (void)bytes;
 #endif
+}
+
+// Why a mapping of its own: a block from glibc's heap has no 2 MiB-aligned interior to
+// advise, or shares its pages with other blocks, and a fresh mapping is zero already, so
+// a sparse array (the A* state) still commits only the pages it touches. Why from 2 MiB:
+// a smaller block would be one huge page or none, and a mapping costs two system calls.
+void* zeroed_block(std::size_t bytes, bool huge, BlockDeleter& deleter) {
+  constexpr std::size_t kHuge = std::size_t{1} << 21;
+  deleter.mapped = 0;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (huge && bytes >= kHuge) {
+    const std::size_t length = (bytes + kHuge - 1) & ~(kHuge - 1);
+    // One huge page more than needed, to cut an aligned run out of it.
+    void* raw = mmap(nullptr, length + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    const auto begin = reinterpret_cast<std::uintptr_t>(raw);
+    const std::uintptr_t aligned = (begin + kHuge - 1) & ~(kHuge - 1);
+    if (aligned > begin) munmap(raw, aligned - begin);
+    const std::uintptr_t tail = begin + length + kHuge - (aligned + length);
+    if (tail > 0) munmap(reinterpret_cast<void*>(aligned + length), tail);
+    // A hint only: without THP the pages stay small and nothing else changes.
+    madvise(reinterpret_cast<void*>(aligned), length, MADV_HUGEPAGE);
+    deleter.mapped = length;
+    return reinterpret_cast<void*>(aligned);
+  }
+#else
+  (void)huge;
+#endif
+  void* block = std::calloc(bytes > 0 ? bytes : 1, 1);
+  if (!block) throw std::bad_alloc();
+  return block;
+}
+
+void BlockDeleter::operator()(void* block) const {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (mapped > 0) {
+    munmap(block, mapped);
+    return;
+  }
+#endif
+  std::free(block);
 }
 
 FieldArray dense_field(Index rows, Index cols) {

@@ -81,7 +81,45 @@ TEST(Memory, DenseFieldsAreAdvisedForHugePages) {
   advise_huge_pages(few, sizeof few);
   advise_huge_pages(nullptr, 0);
 }
+
+TEST(Memory, ZeroedBlocksOfTheirOwnAreAlignedAdvisedAndZero) {
+  std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  std::getline(thp, modes);
+  if (modes.empty()) GTEST_SKIP() << "no transparent huge pages on this kernel";
+  constexpr std::size_t kHuge = std::size_t{1} << 21;
+  // 3 MiB + 8 bytes: a mapping of its own, rounded up to two huge pages.
+  const std::size_t n = (3 * kHuge / 2) / sizeof(std::uint32_t) + 2;
+  Block<std::uint32_t> block = zeroed_array<std::uint32_t>(n, true);
+  ASSERT_NE(block.get(), nullptr);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(block.get()) % kHuge, 0u);
+  EXPECT_EQ(block.get_deleter().mapped, 2 * kHuge);
+  EXPECT_NE(vm_flags_at(block.get() + n / 2).find(" hg"), std::string::npos);
+  std::uint64_t sum = 0;
+  for (std::size_t i = 0; i < n; ++i) sum += block[i];
+  EXPECT_EQ(sum, 0u);
+  block[n - 1] = 7;  // the last element is writable
+  EXPECT_EQ(block[n - 1], 7u);
+}
 #endif
+
+TEST(Memory, ZeroedBlocksFromCallocWhenSmallOrNotHuge) {
+  for (const bool huge : {false, true}) {
+    for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{1000}}) {
+      Block<double> block = zeroed_array<double>(n, huge);
+      ASSERT_NE(block.get(), nullptr);
+      EXPECT_EQ(block.get_deleter().mapped, 0u);  // from calloc
+      for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(block[i], 0.0);
+    }
+  }
+  // Large but not asked to be huge: calloc too, zero all the same.
+  const std::size_t n = (std::size_t{4} << 20) / sizeof(double);
+  Block<double> block = zeroed_array<double>(n, false);
+  EXPECT_EQ(block.get_deleter().mapped, 0u);
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) sum += block[i];
+  EXPECT_EQ(sum, 0.0);
+}
 
 }  // namespace
 }  // namespace hapf

@@ -24,12 +24,12 @@
 #include "hapf/grid.hpp"
 #include "hapf/grid_graph.hpp"
 #include "hapf/heuristics.hpp"
+#include "hapf/memory.hpp"
 #include "hapf/open_list.hpp"
 #include "hapf/params.hpp"
 #include "hapf/plan_result.hpp"
 
 #include <cstdint>
-#include <cstdlib>
 #include <memory>
 #include <optional>
 
@@ -123,18 +123,15 @@ class AStarPlanner {
   // 2 * generation + 1 once it is expanded; any other value means "not seen in this
   // query", so buffers need no clearing between queries. g and from (the move that
   // reached the cell, 1 byte instead of an 8-byte parent index) are valid where seen.
-  // g and from are left uninitialised and stamp comes from calloc: the pages of a
-  // large map are then only touched where the search goes. The open lists are kept
+  // All three come zeroed from zeroed_array, and their pages are committed only where
+  // the search goes (astar.cpp says why they may be huge). The open lists are kept
   // between queries too. Why: a search at x4 pushes about a million entries, and open
   // lists built afresh faulted in their pages on every query (13% of a query's time in
   // perf).
-  struct FreeDeleter {
-    void operator()(void* p) const { std::free(p); }
-  };
   struct SearchState {
-    std::unique_ptr<double[]> g;
-    std::unique_ptr<std::uint8_t[]> from;
-    std::unique_ptr<std::uint32_t[], FreeDeleter> stamp;
+    Block<double> g;
+    Block<std::uint8_t> from;
+    Block<std::uint32_t> stamp;
     std::uint32_t generation = 0;
     RadixHeap radix;
     FourAryHeap four_ary;
