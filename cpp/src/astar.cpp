@@ -27,6 +27,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
   throw std::invalid_argument(msg.str());
 }
 
+// Asks for the cache line at p ahead of its use; a hint, nothing without the builtin.
+inline void prefetch(const void* p) {
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
+
 }  // namespace
 
 AStarPlanner::AStarPlanner(CheckedPotential potential, const AStarParams& params,
@@ -146,6 +155,7 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
   std::uint8_t* from_at = state_.from.get();
   std::uint32_t* stamp_at = state_.stamp.get();
   const Index cols = cols_;
+  const std::uint8_t* occ = graph.occupancy_data();
   OpenListType& open = open_list<OpenListType>();
   open.clear();
   const auto push = [&](double f, double g, Index cell) {
@@ -190,6 +200,26 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
     if (gate) {  // row r was made final when this cell was first read
       if (r > 0) gate->ensure_row(r - 1);
       if (r + 1 < rows) gate->ensure_row(r + 1);
+    }
+    // Why two rows away: the cells expanded next are mostly this one's neighbours, whose
+    // own neighbours lie up to two rows off, and a step to a new row misses the cache in
+    // every array the search reads there (occupancy, stamp, potential, g). Best of 5 in
+    // 5 and 6 rounds with the binaries alternating: BM_AStarOneShot/4 11.7-12.3 ms
+    // against 13.0-13.6 ms, BM_AStar/8/1/1 (with the bound) 21.1 against 22.2-22.5 ms;
+    // at x1 0.65 against 0.62-0.64 ms, within the noise.
+    if (r >= 2) {
+      const Index ahead = cur - 2 * cols;
+      prefetch(occ + ahead);
+      prefetch(stamp_at + ahead);
+      prefetch(pot + ahead);
+      prefetch(g_at + ahead);
+    }
+    if (r + 2 < rows) {
+      const Index ahead = cur + 2 * cols;
+      prefetch(occ + ahead);
+      prefetch(stamp_at + ahead);
+      prefetch(pot + ahead);
+      prefetch(g_at + ahead);
     }
     const double u_here = u_at(cur, r, c);
     const double g_here = g_at[cur];

@@ -113,6 +113,8 @@ class GridGraph {
   int move_count() const { return move_count_; }
   /// The index of a cell.
   Index id(const Cell& cell) const { return cell.row * cols_ + cell.col; }
+  /// The occupancy bytes, row-major (nonzero = obstacle).
+  const std::uint8_t* occupancy_data() const { return occ_; }
   /// True when the cell with index `id` is free.
   bool is_free(Index id) const { return occ_[id] == 0; }
 
