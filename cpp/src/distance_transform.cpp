@@ -14,7 +14,9 @@
 #include <thread>
 #include <vector>
 
-#if defined(__SSE2__)
+#if defined(__AVX__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -253,9 +255,25 @@ class RowEnvelope {
 
   // row[q] = sqrt((q - v)^2 + f) for q in [begin, end), as the scalar loop computes it:
   // q - v and its square are integers below 2^53, hence exact, so the packed lanes
-  // round exactly as the scalar code does.
+  // round exactly as the scalar code does. Why four lanes where AVX is there: the square
+  // roots were a fifth of a band's time at x8 in perf, the stores waiting on vsqrtpd of
+  // two lanes. With four, best of 5 in 6 alternating rounds, two runs:
+  // BM_DistanceTransform/8 35.4-37.2 against 39.7-42.6 ms, /1 0.83-0.85 against 0.90-0.91
+  // ms; BM_HybridEndToEnd/8 42.0-43.2 against 46.5-51.0 ms.
   static void write_segment(double* row, Index begin, Index end, double v, double f) {
     Index q = begin;
+#if defined(__AVX__)
+    if (end - q >= 4) {
+      const __m256d four = _mm256_set1_pd(4.0);
+      const __m256d fv = _mm256_set1_pd(f);
+      const double x0 = static_cast<double>(q) - v;
+      __m256d x = _mm256_set_pd(x0 + 3.0, x0 + 2.0, x0 + 1.0, x0);
+      for (; q + 4 <= end; q += 4) {
+        _mm256_storeu_pd(row + q, _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(x, x), fv)));
+        x = _mm256_add_pd(x, four);
+      }
+    }
+#endif
 #if defined(__SSE2__)
     if (end - q >= 2) {
       const __m128d two = _mm_set1_pd(2.0);
