@@ -85,11 +85,15 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
   // 2400 columns a row of g is 19 KB, so the search's region of map 1 at x4 spans more
   // 4 KiB pages than the TLB holds. With 2 MiB pages BM_AStarOneShot/4 took 12.7-12.9 ms
   // against 13.0-13.9 ms (best of 5, 8 rounds with the binaries alternating, two runs),
-  // and plan_astar there 1.07x-1.09x pyastar2d's time against 1.13x-1.16x. Why only for a
-  // state kept as the spare: a huge page commits 2 MiB where the search touches a cell,
-  // and the kernel may compact memory to find it; a kept state pays that once per thread.
+  // and plan_astar there 1.07x-1.09x pyastar2d's time against 1.13x-1.16x. Why only up
+  // to 4 Mi cells (52 MiB of state, kept as the thread's spare): a huge page commits
+  // 2 MiB where the search touches a cell, and the kernel may compact memory to find it.
+  // At x8 (15.4 M cells) huge pages raised a plan_hybrid's peak resident memory from
+  // 10.6 to 18.8 bytes per cell (make bench) for no clear gain (BM_HybridEndToEnd/8,
+  // 6 alternating rounds: medians 59.8 ms with them, 61.9 ms without; paired 1.03).
+  constexpr Index kHugeCells = Index{4} << 20;
   const auto n = static_cast<size_t>(rows_ * cols_);
-  const bool huge = rows_ * cols_ <= kSpareCells;
+  const bool huge = rows_ * cols_ <= kHugeCells;
   state_.g = zeroed_array<double>(n, huge);
   state_.from = zeroed_array<std::uint8_t>(n, huge);
   state_.stamp = zeroed_array<std::uint32_t>(n, huge);
