@@ -5,11 +5,14 @@
 
 #include <string>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
 #include <random>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace hapf {
 namespace {
@@ -254,6 +257,49 @@ TEST(AStar, RandomMapsMatchDijkstraAndPlannerReuse) {
       EXPECT_EQ(fresh.cost, r.cost);
       EXPECT_EQ(fresh.path, r.path);
     }
+  }
+}
+
+// A map whose g and stamp arrays are 2 MiB or more, so they come from mappings of their
+// own (memory.hpp), and queries from border rows to border rows, where the search's
+// prefetches two rows off stop: costs equal Dijkstra's, on a fresh state and on the
+// spare a destroyed planner left.
+TEST(AStar, LargeMapsOnMappedStateMatchDijkstra) {
+  const Index rows = 640;
+  const Index cols = 1024;  // 655 360 cells: g 5.2 MB, stamp 2.6 MB, moves 0.66 MB
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  OccupancyArray occ(rows, cols);
+  FieldArray u(rows, cols);
+  for (Index i = 0; i < occ.size(); ++i) {
+    occ.data()[i] = unit(rng) < 0.2;
+    u.data()[i] = unit(rng) * 2;
+  }
+  const std::vector<std::pair<Cell, Cell>> queries = {
+      {{0, 0}, {rows - 1, cols - 1}}, {{rows - 1, 3}, {0, cols - 5}}, {{1, 500}, {rows - 2, 20}}};
+  // The ends and their neighbours free, so that no end is walled in.
+  for (const auto& [s, t] : queries) {
+    for (const Cell& e : {s, t}) {
+      for (Index r = std::max<Index>(0, e.row - 1); r <= std::min(rows - 1, e.row + 1); ++r) {
+        for (Index c = std::max<Index>(0, e.col - 1); c <= std::min(cols - 1, e.col + 1); ++c) occ(r, c) = 0;
+      }
+    }
+  }
+  const AStarParams p = params(CostModel::LENGTH_WEIGHTED, 0.7);
+  std::vector<double> first;
+  {
+    AStarPlanner planner(occ, u, p);
+    for (const auto& [s, t] : queries) {
+      const AStarResult r = planner.plan(s, t);
+      ASSERT_EQ(r.status, PlanStatus::REACHED);
+      const double want = dijkstra(occ, u, s, t, p);
+      EXPECT_NEAR(r.cost, want, 1e-9 * want);
+      first.push_back(r.cost);
+    }
+  }
+  AStarPlanner again(occ, u, p);  // the destroyed planner's state, stamps and all
+  for (size_t i = 0; i < queries.size(); ++i) {
+    EXPECT_EQ(again.plan(queries[i].first, queries[i].second).cost, first[i]);
   }
 }
 
