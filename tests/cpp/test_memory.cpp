@@ -64,11 +64,16 @@ std::string vm_flags_at(const void* address) {
   return "";
 }
 
-TEST(Memory, DenseFieldsAreAdvisedForHugePages) {
+// True when the kernel offers transparent huge pages (in any mode).
+bool has_transparent_huge_pages() {
   std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
   std::string modes;
   std::getline(thp, modes);
-  if (modes.empty()) GTEST_SKIP() << "no transparent huge pages on this kernel";
+  return !modes.empty();
+}
+
+TEST(Memory, DenseFieldsAreAdvisedForHugePages) {
+  if (!has_transparent_huge_pages()) GTEST_SKIP() << "no transparent huge pages on this kernel";
   FieldArray field = dense_field(2048, 4096);  // 64 MiB: whole 2 MiB blocks inside
   ASSERT_EQ(field.rows(), 2048);
   ASSERT_EQ(field.cols(), 4096);
@@ -83,10 +88,7 @@ TEST(Memory, DenseFieldsAreAdvisedForHugePages) {
 }
 
 TEST(Memory, ZeroedBlocksOfTheirOwnAreAlignedAdvisedAndZero) {
-  std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
-  std::string modes;
-  std::getline(thp, modes);
-  if (modes.empty()) GTEST_SKIP() << "no transparent huge pages on this kernel";
+  if (!has_transparent_huge_pages()) GTEST_SKIP() << "no transparent huge pages on this kernel";
   constexpr std::size_t kHuge = std::size_t{1} << 21;
   // 3 MiB + 8 bytes: a mapping of its own, rounded up to two huge pages.
   const std::size_t n = (3 * kHuge / 2) / sizeof(std::uint32_t) + 2;
