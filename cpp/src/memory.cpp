@@ -20,6 +20,13 @@ namespace {
 
 std::atomic<std::size_t> g_limit{0};
 
+// The size of a transparent huge page on x86-64 and arm64 (4 KiB base pages).
+constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21;
+
+// x rounded down (or up) to a multiple of kHugePage.
+constexpr std::uintptr_t huge_page_floor(std::uintptr_t x) { return x & ~(kHugePage - 1); }
+constexpr std::uintptr_t huge_page_ceil(std::uintptr_t x) { return huge_page_floor(x + kHugePage - 1); }
+
 // The last reading of available_bytes() and its time in steady-clock ticks (0: none).
 std::atomic<std::size_t> g_reading{0};
 std::atomic<std::int64_t> g_reading_ticks{0};
@@ -65,10 +72,9 @@ void advise_huge_pages(void* data, std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::size_t kFreshMappingBytes = std::size_t{32} << 20;
   if (bytes <= kFreshMappingBytes) return;
-  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
   const auto begin = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(kHuge - 1);
+  const std::uintptr_t first = huge_page_ceil(begin);
+  const std::uintptr_t last = huge_page_floor(begin + bytes);
   // A hint only: without THP (or on an old kernel) madvise fails and nothing changes.
   if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 #else
@@ -82,19 +88,19 @@ void advise_huge_pages(void* data, std::size_t bytes) {
 // a sparse array (the A* state) still commits only the pages it touches. Why from 2 MiB:
 // a smaller block would be one huge page or none, and a mapping costs two system calls.
 void* zeroed_block(std::size_t bytes, bool huge, BlockDeleter& deleter) {
-  constexpr std::size_t kHuge = std::size_t{1} << 21;
   deleter.mapped = 0;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (huge && bytes >= kHuge) {
-    const std::size_t length = (bytes + kHuge - 1) & ~(kHuge - 1);
-    // One huge page more than needed, to cut an aligned run out of it.
-    void* raw = mmap(nullptr, length + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (huge && bytes >= kHugePage) {
+    const std::size_t length = huge_page_ceil(bytes);
+    // One huge page more than needed, to cut an aligned run out of it: the head before
+    // the aligned start and the tail after its end (kHugePage bytes between them) go back.
+    void* raw = mmap(nullptr, length + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (raw == MAP_FAILED) throw std::bad_alloc();
     const auto begin = reinterpret_cast<std::uintptr_t>(raw);
-    const std::uintptr_t aligned = (begin + kHuge - 1) & ~(kHuge - 1);
-    if (aligned > begin) munmap(raw, aligned - begin);
-    const std::uintptr_t tail = begin + length + kHuge - (aligned + length);
-    if (tail > 0) munmap(reinterpret_cast<void*>(aligned + length), tail);
+    const std::uintptr_t aligned = huge_page_ceil(begin);
+    const std::uintptr_t head = aligned - begin;
+    if (head > 0) munmap(raw, head);
+    if (head < kHugePage) munmap(reinterpret_cast<void*>(aligned + length), kHugePage - head);
     // A hint only: without THP the pages stay small and nothing else changes.
     madvise(reinterpret_cast<void*>(aligned), length, MADV_HUGEPAGE);
     deleter.mapped = length;
