@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #if defined(__AVX__)
@@ -53,51 +54,69 @@ Index band_rows(Index rows, Index cols) {
   return std::clamp<Index>(std::min(fits, (rows + 7) / 8), 1, rows);
 }
 
+// Step 1a's "no obstacle row": -1 for int32 offsets, 255 for uint8 ones.
+template <typename O>
+constexpr O kNoRow = std::is_signed_v<O> ? O(-1) : std::numeric_limits<O>::max();
+
+// The longest band whose offsets step 1a keeps as uint8. Why uint8 where they fit: 1a
+// reads the whole map before any band can start, and with a byte per column its selects
+// take 32 columns per AVX2 instruction instead of 8; perf put it at a tenth of a
+// transform's time at x8 (bands of 27 rows) with int32 offsets.
+constexpr Index kByteBandRows = 254;
+
 // Step 1a, one band (rows [r0, r1)): per column c, the offset from r0 of the band's first
 // obstacle row (`first`) and the offset of its last obstacle row from r1 - 1 (`last`);
-// -1 where the band's column is free.
-inline void band_obstacle_rows(OccupancyView occupancy, Index r0, Index r1, std::int32_t* first,
-                               std::int32_t* last) {
+// kNoRow<O> where the band's column is free.
+// `__restrict`: uint8 offsets could alias the occupancy as far as the language goes.
+template <typename O>
+void band_obstacle_rows(OccupancyView occupancy, Index r0, Index r1, O* __restrict first,
+                        O* __restrict last) {
   const Index cols = occupancy.cols();
-  for (Index c = 0; c < cols; ++c) first[c] = last[c] = -1;
+  constexpr O none = kNoRow<O>;
+  for (Index c = 0; c < cols; ++c) first[c] = last[c] = none;
   for (Index r = r0; r < r1; ++r) {
-    const std::uint8_t* o = occupancy.data() + r * occupancy.outerStride();
-    const auto down = static_cast<std::int32_t>(r - r0);
-    const auto up = static_cast<std::int32_t>(r1 - 1 - r);
-    // Selects without a branch (& rather than &&), so that the loop vectorises.
+    const std::uint8_t* __restrict o = occupancy.data() + r * occupancy.outerStride();
+    const auto down = static_cast<O>(r - r0);
+    const auto up = static_cast<O>(r1 - 1 - r);
+    // Selects by masks (all ones or zero), so that the loop vectorises: GCC 12 kept the
+    // byte loop scalar for `obstacle ? up : last[c]`.
     for (Index c = 0; c < cols; ++c) {
-      const bool obstacle = o[c] != 0;
-      first[c] = (obstacle & (first[c] < 0)) ? down : first[c];
-      last[c] = obstacle ? up : last[c];
+      const auto obstacle = static_cast<O>(-static_cast<int>(o[c] != 0));
+      const auto unset = static_cast<O>(-static_cast<int>(first[c] == none));
+      first[c] = static_cast<O>(first[c] ^ ((first[c] ^ down) & obstacle & unset));
+      last[c] = static_cast<O>(last[c] ^ ((last[c] ^ up) & obstacle));
     }
   }
 }
 
-// Step 1b: band b's seeds from the bands' obstacle rows, in place. `first` becomes the
-// distance from the row below band b down to the nearest obstacle at or below it, `last`
-// the distance from the row above it up to the nearest at or above it (kNone past the
-// map's edge or without such an obstacle): what band b's up and down passes start from.
-template <typename T>
-void band_seeds(Index rows, Index cols, Index band, std::int32_t* first, std::int32_t* last) {
+// Step 1b: band b's seeds from the bands' obstacle rows (`first_rows`, `last_rows` from
+// 1a, which may be `first` and `last` themselves). `first` receives the distance from
+// the row below band b down to the nearest obstacle at or below it, `last` the distance
+// from the row above it up to the nearest at or above it (kNone past the map's edge or
+// without such an obstacle): what band b's up and down passes start from.
+template <typename T, typename O>
+void band_seeds(Index rows, Index cols, Index band, const O* first_rows, const O* last_rows,
+                std::int32_t* first, std::int32_t* last) {
   constexpr std::int32_t none = kNone<T>;
   const Index bands = (rows + band - 1) / band;
   std::vector<std::int32_t> carry(static_cast<size_t>(cols));
   // Band b's own distance at its far edge (`own`, from 1a) becomes the carry into it,
   // and the carry out of it is its own where it has an obstacle, else the carry in plus
-  // its height; kNone stays kNone.
-  const auto pass = [&](Index b, std::int32_t* own) {
+  // its height; kNone stays kNone. Each column's own is read before its seed is written.
+  const auto pass = [&](Index b, const O* own, std::int32_t* seed) {
     const auto height = static_cast<std::int32_t>(std::min(rows, (b + 1) * band) - b * band);
     for (Index c = 0; c < cols; ++c) {
       std::int32_t& in = carry[static_cast<size_t>(c)];
-      const std::int32_t out = own[c] >= 0 ? own[c] : std::min(none, in + height);
-      own[c] = in;
+      const std::int32_t out =
+          own[c] != kNoRow<O> ? static_cast<std::int32_t>(own[c]) : std::min(none, in + height);
+      seed[c] = in;
       in = out;
     }
   };
   std::fill(carry.begin(), carry.end(), none);
-  for (Index b = 0; b < bands; ++b) pass(b, last + b * cols);  // downward
+  for (Index b = 0; b < bands; ++b) pass(b, last_rows + b * cols, last + b * cols);  // downward
   std::fill(carry.begin(), carry.end(), none);
-  for (Index b = bands - 1; b >= 0; --b) pass(b, first + b * cols);  // upward
+  for (Index b = bands - 1; b >= 0; --b) pass(b, first_rows + b * cols, first + b * cols);  // upward
 }
 
 // Step 1c, one band: distance in cells to the nearest obstacle in the same column, for
@@ -355,13 +374,16 @@ RowEnvelope& thread_envelope(Index cols) {
   return *envelope;
 }
 
-// Bytes per cell of a transform's scratch: the seeds (8 bytes per band and column) and
-// one band of column distances for each of up to two threads.
+// Bytes per cell of a transform's scratch: the seeds (8 bytes per band and column, 10
+// with step 1a's byte offsets) and one band of column distances for each of up to two
+// threads.
 template <typename T>
 double scratch_bytes_per_cell(Index rows, Index cols) {
   const Index band = band_rows<T>(rows, cols);
   const Index bands = (rows + band - 1) / band;
-  return (8.0 * static_cast<double>(bands) + 2.0 * static_cast<double>(sizeof(T) * band)) /
+  const double per_band_column = band <= kByteBandRows ? 10.0 : 8.0;
+  return (per_band_column * static_cast<double>(bands) +
+          2.0 * static_cast<double>(sizeof(T) * band)) /
          static_cast<double>(rows);
 }
 
@@ -385,6 +407,8 @@ void require_scratch_memory(OccupancyView occupancy) {
 struct BandSeeds {
   std::vector<std::int32_t> first;
   std::vector<std::int32_t> last;
+  std::vector<std::uint8_t> first_rows;  // step 1a's offsets where bands have at most kByteBandRows rows
+  std::vector<std::uint8_t> last_rows;
 };
 
 // The calling thread's kept seeds, as they are.
@@ -418,13 +442,22 @@ void compute_seeds(OccupancyView occupancy, Index band, Index grain, BandSeeds& 
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
   const Index bands = (rows + band - 1) / band;
-  parallel_for(bands, grain, [&](Index b0, Index b1) {
-    for (Index b = b0; b < b1; ++b) {
-      band_obstacle_rows(occupancy, b * band, std::min(rows, (b + 1) * band),
-                         seeds.first.data() + b * cols, seeds.last.data() + b * cols);
-    }
-  });
-  band_seeds<T>(rows, cols, band, seeds.first.data(), seeds.last.data());
+  const auto obstacle_rows = [&](auto* first, auto* last) {
+    parallel_for(bands, grain, [&](Index b0, Index b1) {
+      for (Index b = b0; b < b1; ++b) {
+        band_obstacle_rows(occupancy, b * band, std::min(rows, (b + 1) * band), first + b * cols,
+                           last + b * cols);
+      }
+    });
+    band_seeds<T>(rows, cols, band, first, last, seeds.first.data(), seeds.last.data());
+  };
+  if (band <= kByteBandRows) {
+    seeds.first_rows.resize(static_cast<size_t>(bands * cols));
+    seeds.last_rows.resize(static_cast<size_t>(bands * cols));
+    obstacle_rows(seeds.first_rows.data(), seeds.last_rows.data());
+  } else {
+    obstacle_rows(seeds.first.data(), seeds.last.data());  // in place
+  }
 }
 
 // Step 1c with step 2 for band b: its column distances into this thread's scratch, then

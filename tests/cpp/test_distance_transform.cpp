@@ -216,6 +216,46 @@ TEST(DistanceTransform, TallMapsOnBothSidesOfTheInt16Switch) {
   EXPECT_EQ(distance_transform(lone)(16382, 0), 16382.0);
 }
 
+// Step 1a keeps a band's obstacle rows as byte offsets when its bands have at most 254
+// rows, else as int32: maps of 3 columns with bands of 254 rows (2032 rows) and of 255
+// (2040 rows), obstacles on the bands' first and last rows and scattered, against the
+// nearest obstacle by exhaustive search.
+TEST(DistanceTransform, TallBandsOnBothSidesOfTheByteOffsets) {
+  std::mt19937 rng(254);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (Index rows : {Index{2032}, Index{2040}}) {
+    const Index band = (rows + 7) / 8;
+    OccupancyArray occ = OccupancyArray::Zero(rows, 3);
+    std::vector<Cell> obstacles;
+    const auto put = [&](Index r, Index c) {
+      if (occ(r, c) != 0) return;
+      occ(r, c) = 1;
+      obstacles.push_back({r, c});
+    };
+    for (Index b = 0; b < 8; b += 3) {
+      put(b * band, 0);             // a band's first row
+      put(b * band + band - 1, 1);  // its last row: offset band - 1 from the first
+    }
+    for (Index r = 0; r < rows; ++r) {
+      for (Index c = 0; c < 3; ++c) {
+        if (unit(rng) < 0.004) put(r, c);
+      }
+    }
+    const FieldArray d = distance_transform(occ);
+    for (Index r = 0; r < rows; ++r) {
+      for (Index c = 0; c < 3; ++c) {
+        double best = kInf;
+        for (const Cell& o : obstacles) {
+          const auto dr = static_cast<double>(r - o.row);
+          const auto dc = static_cast<double>(c - o.col);
+          best = std::min(best, dr * dr + dc * dc);
+        }
+        ASSERT_EQ(d(r, c), std::sqrt(best)) << rows << " (" << r << ", " << c << ")";
+      }
+    }
+  }
+}
+
 TEST(DistanceTransform, ObstaclesOnEachBorder) {
   for (int side = 0; side < 4; ++side) {
     OccupancyArray occ = OccupancyArray::Zero(6, 8);
