@@ -657,4 +657,17 @@ void BandedDistanceTransform::complete(Index near, bool farthest_first) {
   for (Index b = 0; b < bands_; ++b) wait_for(b);
 }
 
+void BandedDistanceTransform::complete_from(Index from, Index toward) {
+  const Index first = std::clamp<Index>(from / band_, 0, bands_ - 1);
+  const Index last = std::clamp<Index>(toward / band_, 0, bands_ - 1);
+  const Index step = last >= first ? 1 : -1;
+  for (Index b = first;; b += step) {  // from `from` to `toward`
+    compute_if_free(b);
+    if (b == last) break;
+  }
+  for (Index b = first - step; b >= 0 && b < bands_; b -= step) compute_if_free(b);  // beyond `from`
+  for (Index b = last + step; b >= 0 && b < bands_; b += step) compute_if_free(b);   // beyond `toward`
+  for (Index b = 0; b < bands_; ++b) wait_for(b);
+}
+
 }  // namespace hapf

@@ -55,10 +55,15 @@ HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell&
   if (BandedDistanceTransform::runs_in_parallel(occupancy)) {
     // The search overlaps the transform: it makes each row final as it reaches it (on
     // its own thread unless a pool thread got there first), while a pool thread computes
-    // the bands from the farthest from the start's inward, away from the search, so
-    // that the search seldom waits for a band; both finish the rest. Why: the search is
-    // a third of a plan at x8 and ran on one core while the other idled. The metrics
-    // read the whole transform, so they come after it.
+    // the bands from the goal's toward the start's, then those beyond the goal, then
+    // those beyond the start; both finish the rest. Why: the search is a third of a plan
+    // at x8 and ran on one core while the other idled. Why from the goal: the search
+    // reaches the bands between start and goal last near the goal. The pool thread used
+    // to start at the band farthest from the start, outside the search's rows at x8, so
+    // the search computed 45 to 59 of the 119 bands itself and ended 4 to 9 ms after the
+    // pool thread ran out of bands (traced in BM_HybridEndToEnd/8); from the goal both
+    // ended within 0.1 ms of each other. The metrics read the whole transform, so they
+    // come after it.
     BandedDistanceTransform bands(occupancy, distance);
     AStarParams search_params = astar_params;
     search_params.compute_metrics = false;
@@ -69,7 +74,7 @@ HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell&
           static_cast<AStarResult&>(result) = planner.plan(start, goal, heuristic);
           bands.complete(start.row);
         },
-        [&] { bands.complete(start.row, true); });
+        [&] { bands.complete_from(goal.row, start.row); });
     planner.set_row_gate(nullptr);
     if (astar_params.compute_metrics && result.status == PlanStatus::REACHED) {
       result.metrics = planner.metrics_of(result.path);

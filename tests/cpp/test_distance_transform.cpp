@@ -141,6 +141,30 @@ TEST(DistanceTransform, BandsOnDemandFromTwoThreadsEqualTheWholeTransform) {
   }
 }
 
+// complete_from walks from one row's band toward another's, then beyond each: upward,
+// downward, within one band and from rows off the map (clamped to its first and last
+// bands), while another thread makes a middle row final; every row ends equal to the
+// whole transform's.
+TEST(DistanceTransform, BandsFromOneRowTowardAnotherEqualTheWholeTransform) {
+  std::mt19937 rng(78);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  OccupancyArray occ(700, 90);
+  for (Index i = 0; i < occ.size(); ++i) occ.data()[i] = unit(rng) < 0.03 ? 1 : 0;
+  const FieldArray want = distance_transform(occ);
+  const std::pair<Index, Index> walks[] = {{650, 40}, {40, 650}, {300, 310}, {-5, 900}, {900, -5}, {0, 0}};
+  for (const auto& [from, toward] : walks) {
+    SCOPED_TRACE(testing::Message() << "from " << from << " toward " << toward);
+    FieldArray got = FieldArray::Constant(occ.rows(), occ.cols(), -1.0);
+    {
+      BandedDistanceTransform bands(occ, got);
+      std::thread other([&] { bands.ensure_row(occ.rows() / 2); });
+      bands.complete_from(from, toward);
+      other.join();
+    }
+    ASSERT_TRUE((got == want).all());
+  }
+}
+
 TEST(DistanceTransform, BandsOnDemandCheckTheOutputShape) {
   const OccupancyArray occ = OccupancyArray::Zero(10, 10);
   FieldArray wrong(10, 9);

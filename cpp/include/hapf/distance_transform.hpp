@@ -49,6 +49,8 @@ class BandedDistanceTransform {
   }
   /// Computes every band no thread has claimed, nearest to row `near` first (farthest first if asked), then waits for the rest: afterwards every row is final.
   void complete(Index near, bool farthest_first = false);
+  /// Computes every band no thread has claimed: from the band of row `from` to that of row `toward`, then the bands beyond `from`, then those beyond `toward`, each run in that direction; then waits for the rest.
+  void complete_from(Index from, Index toward);
 
  private:
   static constexpr std::uint8_t kFree = 0;
