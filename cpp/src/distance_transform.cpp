@@ -90,32 +90,33 @@ void band_obstacle_rows(OccupancyView occupancy, Index r0, Index r1, O* __restri
 }
 
 // Step 1b: band b's seeds from the bands' obstacle rows (`first_rows`, `last_rows` from
-// 1a, which may be `first` and `last` themselves). `first` receives the distance from
-// the row below band b down to the nearest obstacle at or below it, `last` the distance
-// from the row above it up to the nearest at or above it (kNone past the map's edge or
-// without such an obstacle): what band b's up and down passes start from.
+// 1a). `first` receives the distance from the row below band b down to the nearest
+// obstacle at or below it, `last` the distance from the row above it up to the nearest at
+// or above it (kNone past the map's edge or without such an obstacle): what band b's up
+// and down passes start from. `__restrict`, so that the passes vectorise: byte offsets
+// could alias the seeds as far as the language goes.
 template <typename T, typename O>
-void band_seeds(Index rows, Index cols, Index band, const O* first_rows, const O* last_rows,
-                std::int32_t* first, std::int32_t* last) {
+void band_seeds(Index rows, Index cols, Index band, const O* __restrict first_rows,
+                const O* __restrict last_rows, std::int32_t* __restrict first,
+                std::int32_t* __restrict last) {
   constexpr std::int32_t none = kNone<T>;
   const Index bands = (rows + band - 1) / band;
-  std::vector<std::int32_t> carry(static_cast<size_t>(cols));
+  std::vector<std::int32_t> carry_storage(static_cast<size_t>(cols));
+  std::int32_t* __restrict carry = carry_storage.data();
   // Band b's own distance at its far edge (`own`, from 1a) becomes the carry into it,
   // and the carry out of it is its own where it has an obstacle, else the carry in plus
-  // its height; kNone stays kNone. Each column's own is read before its seed is written.
-  const auto pass = [&](Index b, const O* own, std::int32_t* seed) {
+  // its height; kNone stays kNone.
+  const auto pass = [&](Index b, const O* __restrict own, std::int32_t* __restrict seed) {
     const auto height = static_cast<std::int32_t>(std::min(rows, (b + 1) * band) - b * band);
     for (Index c = 0; c < cols; ++c) {
-      std::int32_t& in = carry[static_cast<size_t>(c)];
-      const std::int32_t out =
-          own[c] != kNoRow<O> ? static_cast<std::int32_t>(own[c]) : std::min(none, in + height);
+      const std::int32_t in = carry[c];
+      carry[c] = own[c] != kNoRow<O> ? static_cast<std::int32_t>(own[c]) : std::min(none, in + height);
       seed[c] = in;
-      in = out;
     }
   };
-  std::fill(carry.begin(), carry.end(), none);
+  std::fill(carry, carry + cols, none);
   for (Index b = 0; b < bands; ++b) pass(b, last_rows + b * cols, last + b * cols);  // downward
-  std::fill(carry.begin(), carry.end(), none);
+  std::fill(carry, carry + cols, none);
   for (Index b = bands - 1; b >= 0; --b) pass(b, first_rows + b * cols, first + b * cols);  // upward
 }
 
@@ -374,14 +375,14 @@ RowEnvelope& thread_envelope(Index cols) {
   return *envelope;
 }
 
-// Bytes per cell of a transform's scratch: the seeds (8 bytes per band and column, 10
-// with step 1a's byte offsets) and one band of column distances for each of up to two
-// threads.
+// Bytes per cell of a transform's scratch: the seeds and step 1a's offsets (10 bytes per
+// band and column with byte offsets, 16 with int32 ones) and one band of column
+// distances for each of up to two threads.
 template <typename T>
 double scratch_bytes_per_cell(Index rows, Index cols) {
   const Index band = band_rows<T>(rows, cols);
   const Index bands = (rows + band - 1) / band;
-  const double per_band_column = band <= kByteBandRows ? 10.0 : 8.0;
+  const double per_band_column = band <= kByteBandRows ? 10.0 : 16.0;
   return (per_band_column * static_cast<double>(bands) +
           2.0 * static_cast<double>(sizeof(T) * band)) /
          static_cast<double>(rows);
@@ -401,14 +402,16 @@ void require_scratch_memory(OccupancyView occupancy) {
                  "distance_transform (scratch)");
 }
 
-// The bands' bookkeeping (steps 1a and 1b): 8 bytes per band and column, kept per
-// calling thread and reused like the scratch (at x8, 4.6 MB a call that would be
-// allocated, zeroed and faulted in afresh).
+// The bands' bookkeeping (steps 1a and 1b): the seeds, 8 bytes per band and column, and
+// step 1a's offsets, 2 or 8 more; kept per calling thread and reused like the scratch (at
+// x8, 5.7 MB a call that would be allocated, zeroed and faulted in afresh).
 struct BandSeeds {
   std::vector<std::int32_t> first;
   std::vector<std::int32_t> last;
   std::vector<std::uint8_t> first_rows;  // step 1a's offsets where bands have at most kByteBandRows rows
   std::vector<std::uint8_t> last_rows;
+  std::vector<std::int32_t> first_rows32;  // step 1a's offsets where bands are longer
+  std::vector<std::int32_t> last_rows32;
 };
 
 // The calling thread's kept seeds, as they are.
@@ -452,11 +455,17 @@ void compute_seeds(OccupancyView occupancy, Index band, Index grain, BandSeeds& 
     band_seeds<T>(rows, cols, band, first, last, seeds.first.data(), seeds.last.data());
   };
   if (band <= kByteBandRows) {
+    seeds.first_rows32 = {};  // keep one kind only
+    seeds.last_rows32 = {};
     seeds.first_rows.resize(static_cast<size_t>(bands * cols));
     seeds.last_rows.resize(static_cast<size_t>(bands * cols));
     obstacle_rows(seeds.first_rows.data(), seeds.last_rows.data());
   } else {
-    obstacle_rows(seeds.first.data(), seeds.last.data());  // in place
+    seeds.first_rows = {};
+    seeds.last_rows = {};
+    seeds.first_rows32.resize(static_cast<size_t>(bands * cols));
+    seeds.last_rows32.resize(static_cast<size_t>(bands * cols));
+    obstacle_rows(seeds.first_rows32.data(), seeds.last_rows32.data());
   }
 }
 
