@@ -654,12 +654,11 @@ void BandedDistanceTransform::ensure_band(Index b) {
   if (!compute_if_free(b)) wait_for(b);
 }
 
-void BandedDistanceTransform::complete(Index near, bool farthest_first) {
+void BandedDistanceTransform::complete(Index near) {
   const Index home = std::clamp<Index>(near / band_, 0, bands_ - 1);
   const Index reach = std::max(home, bands_ - 1 - home);
-  // Outward from the band of `near` (below it, then above it, alternately), or inward.
-  for (Index i = 0; i <= reach; ++i) {
-    const Index d = farthest_first ? reach - i : i;
+  // Outward from the band of `near` (below it, then above it, alternately).
+  for (Index d = 0; d <= reach; ++d) {
     if (home + d < bands_) compute_if_free(home + d);
     if (d > 0 && home - d >= 0) compute_if_free(home - d);
   }

@@ -122,7 +122,7 @@ TEST(DistanceTransform, BandsOnDemandFromTwoThreadsEqualTheWholeTransform) {
       std::vector<Index> order(static_cast<size_t>(occ.rows()));
       for (Index r = 0; r < occ.rows(); ++r) order[static_cast<size_t>(r)] = r;
       std::shuffle(order.begin(), order.end(), rng);
-      std::thread other([&] { bands.complete(occ.rows() / 2, true); });
+      std::thread other([&] { bands.complete_from(occ.rows() - 1, occ.rows() / 2); });
       Index early = -1;  // a row that was not final when ensure_row returned
       for (size_t i = 0; i < order.size() / 3 && early < 0; ++i) {
         const Index r = order[i];

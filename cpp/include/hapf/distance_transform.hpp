@@ -47,8 +47,8 @@ class BandedDistanceTransform {
   void ensure_row(Index r) {
     if (state_[static_cast<size_t>(r / band_)].load(std::memory_order_acquire) != kDone) ensure_band(r / band_);
   }
-  /// Computes every band no thread has claimed, nearest to row `near` first (farthest first if asked), then waits for the rest: afterwards every row is final.
-  void complete(Index near, bool farthest_first = false);
+  /// Computes every band no thread has claimed, nearest to row `near` first, then waits for the rest: afterwards every row is final.
+  void complete(Index near);
   /// Computes every band no thread has claimed: from the band of row `from` to that of row `toward`, then the bands beyond `from`, then those beyond `toward`, each run in that direction; then waits for the rest.
   void complete_from(Index from, Index toward);
 
