@@ -12,7 +12,6 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
-#include <type_traits>
 #include <vector>
 
 #if defined(__AVX__)
@@ -45,46 +44,45 @@ constexpr Index kInt16Rows = kNone<std::int16_t>;
 // 1a and 1b compute those.
 constexpr Index kBandBytes = Index{256} << 10;
 
+// The longest band: step 1a keeps a band's obstacle rows as byte offsets (0 to 253, and
+// kNoRow). Why bytes: 1a reads the whole map before any band can start, and with a byte
+// per column its selects take 32 columns per AVX2 instruction instead of 8; perf put it
+// at a tenth of a transform's time at x8 (bands of 27 rows) with int32 offsets, a
+// thirtieth with bytes. Only maps of fewer than 516 columns and more than 2032 rows have
+// longer bands by the other two rules.
+constexpr Index kMaxBandRows = 254;
+
 // Rows per band for a map of `cols` columns (at least 1, at most `rows`): what fits
-// kBandBytes, and at most an eighth of the map, so that even a map that fits in one band
-// splits across threads.
+// kBandBytes, at most an eighth of the map, so that even a map that fits in one band
+// splits across threads, and at most kMaxBandRows.
 template <typename T>
 Index band_rows(Index rows, Index cols) {
   const Index fits = kBandBytes / (cols * static_cast<Index>(sizeof(T)));
-  return std::clamp<Index>(std::min(fits, (rows + 7) / 8), 1, rows);
+  return std::clamp<Index>(std::min({fits, (rows + 7) / 8, kMaxBandRows}), 1, rows);
 }
 
-// Step 1a's "no obstacle row": -1 for int32 offsets, 255 for uint8 ones.
-template <typename O>
-constexpr O kNoRow = std::is_signed_v<O> ? O(-1) : std::numeric_limits<O>::max();
-
-// The longest band whose offsets step 1a keeps as uint8. Why uint8 where they fit: 1a
-// reads the whole map before any band can start, and with a byte per column its selects
-// take 32 columns per AVX2 instruction instead of 8; perf put it at a tenth of a
-// transform's time at x8 (bands of 27 rows) with int32 offsets.
-constexpr Index kByteBandRows = 254;
+// Step 1a's "no obstacle row".
+constexpr std::uint8_t kNoRow = 255;
 
 // Step 1a, one band (rows [r0, r1)): per column c, the offset from r0 of the band's first
 // obstacle row (`first`) and the offset of its last obstacle row from r1 - 1 (`last`);
-// kNoRow<O> where the band's column is free.
-// `__restrict`: uint8 offsets could alias the occupancy as far as the language goes.
-template <typename O>
-void band_obstacle_rows(OccupancyView occupancy, Index r0, Index r1, O* __restrict first,
-                        O* __restrict last) {
+// kNoRow where the band's column is free. `__restrict`: byte offsets could alias the
+// occupancy as far as the language goes.
+void band_obstacle_rows(OccupancyView occupancy, Index r0, Index r1, std::uint8_t* __restrict first,
+                        std::uint8_t* __restrict last) {
   const Index cols = occupancy.cols();
-  constexpr O none = kNoRow<O>;
-  for (Index c = 0; c < cols; ++c) first[c] = last[c] = none;
+  for (Index c = 0; c < cols; ++c) first[c] = last[c] = kNoRow;
   for (Index r = r0; r < r1; ++r) {
     const std::uint8_t* __restrict o = occupancy.data() + r * occupancy.outerStride();
-    const auto down = static_cast<O>(r - r0);
-    const auto up = static_cast<O>(r1 - 1 - r);
+    const auto down = static_cast<std::uint8_t>(r - r0);
+    const auto up = static_cast<std::uint8_t>(r1 - 1 - r);
     // Selects by masks (all ones or zero), so that the loop vectorises: GCC 12 kept the
     // byte loop scalar for `obstacle ? up : last[c]`.
     for (Index c = 0; c < cols; ++c) {
-      const auto obstacle = static_cast<O>(-static_cast<int>(o[c] != 0));
-      const auto unset = static_cast<O>(-static_cast<int>(first[c] == none));
-      first[c] = static_cast<O>(first[c] ^ ((first[c] ^ down) & obstacle & unset));
-      last[c] = static_cast<O>(last[c] ^ ((last[c] ^ up) & obstacle));
+      const auto obstacle = static_cast<std::uint8_t>(-static_cast<int>(o[c] != 0));
+      const auto unset = static_cast<std::uint8_t>(-static_cast<int>(first[c] == kNoRow));
+      first[c] = static_cast<std::uint8_t>(first[c] ^ ((first[c] ^ down) & obstacle & unset));
+      last[c] = static_cast<std::uint8_t>(last[c] ^ ((last[c] ^ up) & obstacle));
     }
   }
 }
@@ -95,9 +93,9 @@ void band_obstacle_rows(OccupancyView occupancy, Index r0, Index r1, O* __restri
 // or above it (kNone past the map's edge or without such an obstacle): what band b's up
 // and down passes start from. `__restrict`, so that the passes vectorise: byte offsets
 // could alias the seeds as far as the language goes.
-template <typename T, typename O>
-void band_seeds(Index rows, Index cols, Index band, const O* __restrict first_rows,
-                const O* __restrict last_rows, std::int32_t* __restrict first,
+template <typename T>
+void band_seeds(Index rows, Index cols, Index band, const std::uint8_t* __restrict first_rows,
+                const std::uint8_t* __restrict last_rows, std::int32_t* __restrict first,
                 std::int32_t* __restrict last) {
   constexpr std::int32_t none = kNone<T>;
   const Index bands = (rows + band - 1) / band;
@@ -106,11 +104,11 @@ void band_seeds(Index rows, Index cols, Index band, const O* __restrict first_ro
   // Band b's own distance at its far edge (`own`, from 1a) becomes the carry into it,
   // and the carry out of it is its own where it has an obstacle, else the carry in plus
   // its height; kNone stays kNone.
-  const auto pass = [&](Index b, const O* __restrict own, std::int32_t* __restrict seed) {
+  const auto pass = [&](Index b, const std::uint8_t* __restrict own, std::int32_t* __restrict seed) {
     const auto height = static_cast<std::int32_t>(std::min(rows, (b + 1) * band) - b * band);
     for (Index c = 0; c < cols; ++c) {
       const std::int32_t in = carry[c];
-      carry[c] = own[c] != kNoRow<O> ? static_cast<std::int32_t>(own[c]) : std::min(none, in + height);
+      carry[c] = own[c] != kNoRow ? static_cast<std::int32_t>(own[c]) : std::min(none, in + height);
       seed[c] = in;
     }
   };
@@ -376,15 +374,12 @@ RowEnvelope& thread_envelope(Index cols) {
 }
 
 // Bytes per cell of a transform's scratch: the seeds and step 1a's offsets (10 bytes per
-// band and column with byte offsets, 16 with int32 ones) and one band of column
-// distances for each of up to two threads.
+// band and column) and one band of column distances for each of up to two threads.
 template <typename T>
 double scratch_bytes_per_cell(Index rows, Index cols) {
   const Index band = band_rows<T>(rows, cols);
   const Index bands = (rows + band - 1) / band;
-  const double per_band_column = band <= kByteBandRows ? 10.0 : 16.0;
-  return (per_band_column * static_cast<double>(bands) +
-          2.0 * static_cast<double>(sizeof(T) * band)) /
+  return (10.0 * static_cast<double>(bands) + 2.0 * static_cast<double>(sizeof(T) * band)) /
          static_cast<double>(rows);
 }
 
@@ -403,15 +398,13 @@ void require_scratch_memory(OccupancyView occupancy) {
 }
 
 // The bands' bookkeeping (steps 1a and 1b): the seeds, 8 bytes per band and column, and
-// step 1a's offsets, 2 or 8 more; kept per calling thread and reused like the scratch (at
+// step 1a's offsets, 2 more; kept per calling thread and reused like the scratch (at
 // x8, 5.7 MB a call that would be allocated, zeroed and faulted in afresh).
 struct BandSeeds {
   std::vector<std::int32_t> first;
   std::vector<std::int32_t> last;
-  std::vector<std::uint8_t> first_rows;  // step 1a's offsets where bands have at most kByteBandRows rows
+  std::vector<std::uint8_t> first_rows;  // step 1a's offsets
   std::vector<std::uint8_t> last_rows;
-  std::vector<std::int32_t> first_rows32;  // step 1a's offsets where bands are longer
-  std::vector<std::int32_t> last_rows32;
 };
 
 // The calling thread's kept seeds, as they are.
@@ -425,6 +418,8 @@ BandSeeds& thread_seeds(size_t cells) {
   BandSeeds& seeds = thread_seeds_slot();
   seeds.first.resize(cells);
   seeds.last.resize(cells);
+  seeds.first_rows.resize(cells);
+  seeds.last_rows.resize(cells);
   return seeds;
 }
 
@@ -445,28 +440,15 @@ void compute_seeds(OccupancyView occupancy, Index band, Index grain, BandSeeds& 
   const Index rows = occupancy.rows();
   const Index cols = occupancy.cols();
   const Index bands = (rows + band - 1) / band;
-  const auto obstacle_rows = [&](auto* first, auto* last) {
-    parallel_for(bands, grain, [&](Index b0, Index b1) {
-      for (Index b = b0; b < b1; ++b) {
-        band_obstacle_rows(occupancy, b * band, std::min(rows, (b + 1) * band), first + b * cols,
-                           last + b * cols);
-      }
-    });
-    band_seeds<T>(rows, cols, band, first, last, seeds.first.data(), seeds.last.data());
-  };
-  if (band <= kByteBandRows) {
-    seeds.first_rows32 = {};  // keep one kind only
-    seeds.last_rows32 = {};
-    seeds.first_rows.resize(static_cast<size_t>(bands * cols));
-    seeds.last_rows.resize(static_cast<size_t>(bands * cols));
-    obstacle_rows(seeds.first_rows.data(), seeds.last_rows.data());
-  } else {
-    seeds.first_rows = {};
-    seeds.last_rows = {};
-    seeds.first_rows32.resize(static_cast<size_t>(bands * cols));
-    seeds.last_rows32.resize(static_cast<size_t>(bands * cols));
-    obstacle_rows(seeds.first_rows32.data(), seeds.last_rows32.data());
-  }
+  std::uint8_t* first = seeds.first_rows.data();
+  std::uint8_t* last = seeds.last_rows.data();
+  parallel_for(bands, grain, [&](Index b0, Index b1) {
+    for (Index b = b0; b < b1; ++b) {
+      band_obstacle_rows(occupancy, b * band, std::min(rows, (b + 1) * band), first + b * cols,
+                         last + b * cols);
+    }
+  });
+  band_seeds<T>(rows, cols, band, first, last, seeds.first.data(), seeds.last.data());
 }
 
 // Step 1c with step 2 for band b: its column distances into this thread's scratch, then

@@ -240,15 +240,15 @@ TEST(DistanceTransform, TallMapsOnBothSidesOfTheInt16Switch) {
   EXPECT_EQ(distance_transform(lone)(16382, 0), 16382.0);
 }
 
-// Step 1a keeps a band's obstacle rows as byte offsets when its bands have at most 254
-// rows, else as int32: maps of 3 columns with bands of 254 rows (2032 rows) and of 255
-// (2040 rows), obstacles on the bands' first and last rows and scattered, against the
-// nearest obstacle by exhaustive search.
-TEST(DistanceTransform, TallBandsOnBothSidesOfTheByteOffsets) {
+// Bands have at most 254 rows, so that step 1a's byte offsets hold a band's first and
+// last obstacle rows: maps of 3 columns with bands of 254 rows by the eighth-of-the-map
+// rule (2032 rows) and by the cap (2040 and 5000 rows), obstacles on the bands' first and
+// last rows and scattered, against the nearest obstacle by exhaustive search.
+TEST(DistanceTransform, TallNarrowMapsAtTheLongestBand) {
   std::mt19937 rng(254);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (Index rows : {Index{2032}, Index{2040}}) {
-    const Index band = (rows + 7) / 8;
+  for (Index rows : {Index{2032}, Index{2040}, Index{5000}}) {
+    const Index band = 254;
     OccupancyArray occ = OccupancyArray::Zero(rows, 3);
     std::vector<Cell> obstacles;
     const auto put = [&](Index r, Index c) {
@@ -256,9 +256,9 @@ TEST(DistanceTransform, TallBandsOnBothSidesOfTheByteOffsets) {
       occ(r, c) = 1;
       obstacles.push_back({r, c});
     };
-    for (Index b = 0; b < 8; b += 3) {
-      put(b * band, 0);             // a band's first row
-      put(b * band + band - 1, 1);  // its last row: offset band - 1 from the first
+    for (Index b = 0; b * band < rows; b += 3) {
+      put(b * band, 0);                             // a band's first row
+      put(std::min(rows, b * band + band) - 1, 1);  // its last row
     }
     for (Index r = 0; r < rows; ++r) {
       for (Index c = 0; c < 3; ++c) {
