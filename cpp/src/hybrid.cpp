@@ -60,7 +60,7 @@ HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell&
     // at x8 and ran on one core while the other idled. Why from the goal: the search
     // reaches the bands between start and goal last near the goal. The pool thread used
     // to start at the band farthest from the start, outside the search's rows at x8, so
-    // the search computed 45 to 59 of the 119 bands itself and ended 4 to 9 ms after the
+    // the search computed 30 to 59 of the 119 bands itself and ended 2 to 13 ms after the
     // pool thread ran out of bands (traced in BM_HybridEndToEnd/8); from the goal both
     // ended within 0.1 ms of each other. The metrics read the whole transform, so they
     // come after it.
