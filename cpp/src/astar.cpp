@@ -227,7 +227,7 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
     }
     const double u_here = u_at(cur, r, c);
     const double g_here = g_at[cur];
-    graph.for_each_successor(cur, r, c, [&](int k, Index next, Index nr, Index nc) {
+    graph.for_each_successor(cur, r, c, [&](int k, Index next, Index nr, Index nc) HAPF_ALWAYS_INLINE {
       const std::uint32_t mark = stamp_at[next];
       if (mark == closed_mark) return;
       const double u_next = u_at(next, nr, nc);

@@ -85,6 +85,52 @@ TEST(OpenList, RadixHeapPopsInOrderWhenMonotone) {
   for (std::uint32_t seed : {1u, 2u, 3u}) check_against_oracle<RadixHeap>(true, seed);
 }
 
+// The equal-f bucket alone: keys pushed in any order, and batches appended then sorted,
+// interleaved with pops, against a std::multiset; keys from a small range so that equal
+// keys are frequent.
+TEST(OpenList, TieStackPopsTheSmallestKeyFirst) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::uint64_t> key(0, 60);
+  std::uniform_int_distribution<int> action(0, 9);
+  TieStack stack;
+  std::multiset<std::uint64_t> oracle;
+  for (int step = 0; step < 20000; ++step) {
+    const int a = action(rng);
+    if (a < 4 && !oracle.empty()) {
+      ASSERT_EQ(stack.pop(), *oracle.begin()) << "step " << step;
+      oracle.erase(oracle.begin());
+    } else if (a == 9) {
+      for (int i = 0, n = action(rng); i < n; ++i) {
+        const std::uint64_t k = key(rng);
+        stack.append(k);
+        oracle.insert(k);
+      }
+      stack.sort();
+    } else {
+      const std::uint64_t k = key(rng);
+      stack.push(k);
+      oracle.insert(k);
+    }
+    ASSERT_EQ(stack.size(), oracle.size());
+  }
+  while (!oracle.empty()) {
+    ASSERT_EQ(stack.pop(), *oracle.begin());
+    oracle.erase(oracle.begin());
+  }
+  EXPECT_TRUE(stack.empty());
+}
+
+// The pushes of an A* expansion at the current f: each smaller than every key held (a
+// larger g), in any order among themselves.
+TEST(OpenList, TieStackTakesSmallerKeysAtItsEnd) {
+  TieStack stack;
+  for (std::uint64_t k : {90u, 70u, 80u}) stack.push(k);
+  EXPECT_EQ(stack.pop(), 70u);
+  for (std::uint64_t k : {40u, 60u, 50u}) stack.push(k);
+  for (std::uint64_t k : {40u, 50u, 60u, 80u, 90u}) EXPECT_EQ(stack.pop(), k);
+  EXPECT_TRUE(stack.empty());
+}
+
 TEST(OpenList, RadixHeapRaisesAnEntryBelowTheLastPopped) {
   RadixHeap heap;
   heap.push(open_entry(5.0, 1.0, 1));

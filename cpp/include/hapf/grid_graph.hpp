@@ -13,6 +13,7 @@
 // IEEE TCIAIG 4(2), 2012, for the corner rule.
 #pragma once
 
+#include "hapf/compiler_hints.hpp"
 #include "hapf/enum_names.hpp"
 #include "hapf/grid.hpp"
 #include "hapf/params.hpp"
@@ -120,7 +121,7 @@ class GridGraph {
 
   /// Calls visit(move, next, next_row, next_col) for every allowed move from the free cell `id` at (row, col).
   template <typename Visit>
-  void for_each_successor(Index id, Index row, Index col, Visit&& visit) const {
+  HAPF_ALWAYS_INLINE void for_each_successor(Index id, Index row, Index col, Visit&& visit) const {
     // The members in locals: a visit that stores through a byte pointer could alias
     // them, and locals spare the reload after every store.
     const std::uint8_t* occ = occ_;
@@ -130,6 +131,33 @@ class GridGraph {
     const bool corner_cutting = corner_cutting_;
     // Only border cells need bounds checks on their neighbours.
     const bool inner = row > 0 && col > 0 && row + 1 < rows && col + 1 < cols;
+    // The common case, an inner cell with 8 moves and the corner rule, in the same order.
+    // Why apart: the four straight cells are read once, before any visit (whose byte
+    // stores could alias the occupancy, so the compiler reloads it after each), and serve
+    // both their own moves and the corner rule of the diagonals. Unrolled, each move's
+    // offsets are constants. With the forced inlining (compiler_hints.hpp) and the sorted
+    // equal-f bucket (open_list.hpp), BM_AStarOneShot/1 and /4 0.99 and 0.95 of the
+    // unrolled loop below alone (6 rounds of best of 5, the binaries alternating).
+    if (inner && move_count == 8 && !corner_cutting) {
+      const bool straight_free[4] = {occ[id - cols] == 0, occ[id + cols] == 0, occ[id - 1] == 0,
+                                     occ[id + 1] == 0};
+      HAPF_UNROLL_8
+      for (int k = 0; k < 8; ++k) {
+        const Move& m = kMoves[k];
+        const Index next = id + m.dr * cols + m.dc;
+        if (is_diagonal(k)) {
+          // The corner rule: both straight cells the diagonal passes must be free.
+          if (!straight_free[m.dr < 0 ? 0 : 1] || !straight_free[m.dc < 0 ? 2 : 3] || occ[next] != 0) {
+            continue;
+          }
+        } else if (!straight_free[k]) {
+          continue;
+        }
+        visit(k, next, row + m.dr, col + m.dc);
+      }
+      return;
+    }
+    HAPF_UNROLL_8
     for (int k = 0; k < move_count; ++k) {
       const Move& m = kMoves[k];
       const Index nr = row + m.dr;

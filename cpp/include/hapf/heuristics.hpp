@@ -36,6 +36,7 @@
 // viewed as path finding in a graph", Artificial Intelligence 1(3), 1970 (weighted A*).
 #pragma once
 
+#include "hapf/compiler_hints.hpp"
 #include "hapf/grid.hpp"
 #include "hapf/grid_graph.hpp"
 
@@ -79,7 +80,7 @@ class BoundHeuristic {
         connectivity_(connectivity) {}
 
   /// The estimate of the cost from (row, col) to the goal.
-  double operator()(Index row, Index col) const {
+  HAPF_ALWAYS_INLINE double operator()(Index row, Index col) const {
     const double dr = std::fabs(static_cast<double>(row - goal_.row));
     const double dc = std::fabs(static_cast<double>(col - goal_.col));
     double estimate = octile_or_manhattan(dr, dc, connectivity_);

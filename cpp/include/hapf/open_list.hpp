@@ -11,9 +11,12 @@
 // the sifts of the open list are most of a search's time.
 #pragma once
 
+#include "hapf/compiler_hints.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <vector>
 
 namespace hapf {
@@ -169,7 +172,7 @@ class RadixBuckets {
   }
 
   /// Adds an item whose key differs from `last`.
-  void put(const Item& e, std::uint64_t last) {
+  HAPF_ALWAYS_INLINE void put(const Item& e, std::uint64_t last) {
     const auto b = static_cast<std::size_t>(64 - count_leading_zeros(KeyOf{}(e) ^ last));
     store_item(buckets_[b].emplace_back(), e);
     nonempty_ |= std::uint64_t{1} << (b - 1);
@@ -225,9 +228,53 @@ class RadixBuckets {
   std::uint64_t nonempty_ = 0;  // bit b - 1 set: bucket b holds items
 };
 
+/// Tie keys sorted with the smallest last, so that a pop is a pop_back: the equal-f bucket of RadixHeap.
+/// Why sorted and not a heap: in A* every entry pushed at the current f has a larger g
+/// than the entry just popped (an edge costs at least its length), hence a smaller tie key
+/// than every key held, and it goes at the end, or among the few pushed by the same
+/// expansion. On map 1 at x1 (7,771 expansions) the 4,759 pushes moved no key at all; the
+/// 4-ary heap had sifted each of them up to its root and back down. BM_AStarOneShot/1 and
+/// /4 0.87 and 0.85 of the heap's time (6 rounds of best of 5, the binaries alternating).
+/// A push is linear in the keys smaller than it: quadratic at worst, for pushes in
+/// increasing order at one f, which no search here makes.
+class TieStack {
+ public:
+  /// True if no key is held.
+  bool empty() const { return keys_.empty(); }
+  /// Keys held.
+  std::size_t size() const { return keys_.size(); }
+  /// Reserves room for n keys.
+  void reserve(std::size_t n) { keys_.reserve(n); }
+  /// Removes every key, keeping the storage.
+  void clear() { keys_.clear(); }
+  /// Adds a key in its place, after the larger ones.
+  HAPF_ALWAYS_INLINE void push(std::uint64_t tie) {
+    std::size_t hole = keys_.size();
+    keys_.push_back(tie);
+    while (hole > 0 && keys_[hole - 1] < tie) {
+      keys_[hole] = keys_[hole - 1];
+      --hole;
+    }
+    keys_[hole] = tie;
+  }
+  /// Adds a key at the end, out of order: sort() must come before the next push or pop.
+  void append(std::uint64_t tie) { keys_.push_back(tie); }
+  /// Puts the keys in order again after append().
+  void sort() { std::sort(keys_.begin(), keys_.end(), std::greater<std::uint64_t>()); }
+  /// Removes and returns the smallest key; there must be one.
+  std::uint64_t pop() {
+    const std::uint64_t tie = keys_.back();
+    keys_.pop_back();
+    return tie;
+  }
+
+ private:
+  std::vector<std::uint64_t> keys_;  // in decreasing order
+};
+
 /// A radix heap on the bits of f, for monotone use: no entry pushed has an f below the
 /// last popped one by more than a rounding (a consistent heuristic guarantees it).
-/// The equal-f bucket is a 4-ary heap of the tie keys alone, so the pop order is
+/// The equal-f bucket is a TieStack of the tie keys alone, so the pop order is
 /// FourAryHeap's; the others are RadixBuckets on f.
 class RadixHeap {
  public:
@@ -246,7 +293,7 @@ class RadixHeap {
   }
 
   /// Adds an entry. An f below the last popped one is raised to it.
-  void push(OpenEntry e) {
+  HAPF_ALWAYS_INLINE void push(OpenEntry e) {
     // Why raise: in a search with a consistent heuristic f falls below the last popped
     // f only by a rounding of g + step + h, never mathematically; taking it as equal is
     // an error of an ulp, and any input keeps the heap well formed.
@@ -261,7 +308,11 @@ class RadixHeap {
 
   /// Removes and returns the first entry; the heap must not be empty.
   OpenEntry pop() {
-    if (equal_.empty()) buckets_.refill(last_, [this](const OpenEntry& e) { equal_.push(e.tie); });
+    if (equal_.empty()) {
+      // The entries of the new f arrive in any order: sorted once, not inserted one by one.
+      buckets_.refill(last_, [this](const OpenEntry& e) { equal_.append(e.tie); });
+      equal_.sort();
+    }
     --size_;
     return {equal_.pop(), last_};
   }
@@ -272,7 +323,7 @@ class RadixHeap {
   };
   // Why ties alone: every entry of the equal-f bucket has f = last_, so the tie orders
   // it, in half the bytes and with one 64-bit compare instead of a 128-bit one.
-  QuaternaryHeap<std::uint64_t> equal_;
+  TieStack equal_;
   RadixBuckets<OpenEntry, KeyOfF> buckets_;
   std::uint64_t last_ = 0;
   std::size_t size_ = 0;
