@@ -75,18 +75,18 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
   // plain way to call plan_astar, query after query on maps of one size, then pays it
   // once per thread. The stamps stay valid: the generation goes on from the last planner.
   Spare& kept = spare();
-  if (kept.cells == rows_ * cols_ && kept.state.g) {
+  if (kept.cells == rows_ * cols_ && kept.state.node) {
     state_ = std::move(kept.state);
     kept.cells = 0;
     return;
   }
-  require_memory(rows_, cols_, 13.0, "AStarPlanner");  // g (8), move (1), stamp (4)
-  // Why huge pages: an expansion reads three rows of g, stamp and the potential, and at
-  // 2400 columns a row of g is 19 KB, so the search's region of map 1 at x4 spans more
+  require_memory(rows_, cols_, 16.0, "AStarPlanner");  // a Node: g (8), stamp (4), move (1), padding
+  // Why huge pages: an expansion reads three rows of nodes and of the potential, and at
+  // 2400 columns a row of g was 19 KB, so the search's region of map 1 at x4 spans more
   // 4 KiB pages than the TLB holds. With 2 MiB pages BM_AStarOneShot/4 took 12.7-12.9 ms
   // against 13.0-13.9 ms (best of 5, 8 rounds with the binaries alternating, two runs),
   // and plan_astar there 1.07x-1.09x pyastar2d's time against 1.13x-1.16x. Why only up
-  // to 4 Mi cells (52 MiB of state, kept as the thread's spare): a huge page commits
+  // to 4 Mi cells (64 MiB of state, kept as the thread's spare): a huge page commits
   // 2 MiB where the search touches a cell, and the kernel may compact memory to find it.
   // At x8 (15.4 M cells) huge pages raised a plan_hybrid's peak resident memory from
   // 10.6 to 18.8 bytes per cell (make bench) for no clear gain (BM_HybridEndToEnd/8,
@@ -94,13 +94,11 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
   constexpr Index kHugeCells = Index{4} << 20;
   const auto n = static_cast<size_t>(rows_ * cols_);
   const bool huge = rows_ * cols_ <= kHugeCells;
-  state_.g = zeroed_array<double>(n, huge);
-  state_.from = zeroed_array<std::uint8_t>(n, huge);
-  state_.stamp = zeroed_array<std::uint32_t>(n, huge);
+  state_.node = zeroed_array<Node>(n, huge);
 }
 
 AStarPlanner::~AStarPlanner() {
-  if (!state_.g || !state_.from || !state_.stamp || rows_ * cols_ > kSpareCells) return;
+  if (!state_.node || rows_ * cols_ > kSpareCells) return;
   Spare& kept = spare();
   kept.state = std::move(state_);
   kept.cells = rows_ * cols_;
@@ -155,9 +153,7 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
   };
   // The state in locals: stores through them cannot change them, so the compiler keeps
   // them in registers instead of reloading the members after every store.
-  double* g_at = state_.g.get();
-  std::uint8_t* from_at = state_.from.get();
-  std::uint32_t* stamp_at = state_.stamp.get();
+  Node* node_at = state_.node.get();
   const Index cols = cols_;
   const std::uint8_t* occ = graph.occupancy_data();
   OpenListType& open = open_list<OpenListType>();
@@ -173,8 +169,8 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
   // The start's potential is read by the trapezoid model; the others' as they are reached.
   const double u_start = u_at(start_id, start_id / cols, start_id % cols);
   if (!(u_start >= 0.0 && u_start < kInf)) throw_bad_potential(u_start, start_id, cols);
-  g_at[start_id] = 0.0;
-  stamp_at[start_id] = open_mark;
+  node_at[start_id].g = 0.0;
+  node_at[start_id].stamp = open_mark;
   push(h(start_id / cols, start_id % cols), 0.0, start_id);
   const Budget budget = Budget::expansions(params_.max_expansions, params_.time_limit);
   std::int64_t expansions = 0;
@@ -186,15 +182,15 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
     const Index cur = cur32;
     // A closed cell's entry was superseded: the cheaper entry of the same cell has the
     // same h, hence a smaller f, popped first and closed it. So entries need no g.
-    if (stamp_at[cur] == closed_mark) continue;
+    if (node_at[cur].stamp == closed_mark) continue;
     // Step 2: the goal popped is optimal (consistent heuristic).
     if (cur == goal_id) {
-      stamp_at[cur] = closed_mark;
+      node_at[cur].stamp = closed_mark;
       return {PlanStatus::REACHED, expansions + 1};
     }
     // Bounded work: the budget is checked before an expansion.
     if (const auto spent = budget.exhausted(expansions)) return {*spent, expansions};
-    stamp_at[cur] = closed_mark;
+    node_at[cur].stamp = closed_mark;
     ++expansions;
     // Step 3: relax every neighbour the graph allows, with the model's edge cost.
     // A 32-bit division: the cell index fits (checked at construction), and it is
@@ -207,36 +203,35 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
     }
     // Why two rows away: the cells expanded next are mostly this one's neighbours, whose
     // own neighbours lie up to two rows off, and a step to a new row misses the cache in
-    // every array the search reads there (occupancy, stamp, potential, g). Best of 5 in
+    // every array the search reads there (occupancy, nodes, potential). Best of 5 in
     // 5 and 6 rounds with the binaries alternating: BM_AStarOneShot/4 11.7-12.3 ms
     // against 13.0-13.6 ms, BM_AStar/8/1/1 (with the bound) 21.1 against 22.2-22.5 ms;
     // at x1 0.65 against 0.62-0.64 ms, within the noise.
     if (r >= 2) {
       const Index ahead = cur - 2 * cols;
       prefetch(occ + ahead);
-      prefetch(stamp_at + ahead);
+      prefetch(node_at + ahead);  // stamp and g
       prefetch(pot + ahead);
-      prefetch(g_at + ahead);
     }
     if (r + 2 < rows) {
       const Index ahead = cur + 2 * cols;
       prefetch(occ + ahead);
-      prefetch(stamp_at + ahead);
+      prefetch(node_at + ahead);  // stamp and g
       prefetch(pot + ahead);
-      prefetch(g_at + ahead);
     }
     const double u_here = u_at(cur, r, c);
-    const double g_here = g_at[cur];
+    const double g_here = node_at[cur].g;
     graph.for_each_successor(cur, r, c, [&](int k, Index next, Index nr, Index nc) HAPF_ALWAYS_INLINE {
-      const std::uint32_t mark = stamp_at[next];
+      const std::uint32_t mark = node_at[next].stamp;
       if (mark == closed_mark) return;
       const double u_next = u_at(next, nr, nc);
       if (!(u_next >= 0.0 && u_next < kInf)) throw_bad_potential(u_next, next, cols);
       const double tentative = g_here + edge_cost<Model>(kMoves[k].length, lambda, u_here, u_next);
-      if (mark != open_mark || tentative < g_at[next]) {
-        stamp_at[next] = open_mark;
-        g_at[next] = tentative;
-        from_at[next] = static_cast<std::uint8_t>(k);
+      if (mark != open_mark || tentative < node_at[next].g) {
+        Node& n = node_at[next];
+        n.stamp = open_mark;
+        n.g = tentative;
+        n.from = static_cast<std::uint8_t>(k);
         push(tentative + h(nr, nc), tentative, next);
       }
     });
@@ -262,7 +257,7 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
 
   // A new generation invalidates every entry of the previous query at once.
   if (++state_.generation >= (1u << 31)) {
-    std::fill(state_.stamp.get(), state_.stamp.get() + rows_ * cols_, 0u);
+    for (Index i = 0; i < rows_ * cols_; ++i) state_.node[i].stamp = 0;
     state_.generation = 1;
   }
   const std::uint32_t open_mark = 2 * state_.generation;
@@ -291,7 +286,7 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
   if (params_.record_expanded) {
     result.expanded.resize(rows_, cols_);
     for (Index i = 0; i < rows_ * cols_; ++i) {
-      result.expanded.data()[i] = state_.stamp[i] == closed_mark ? 1 : 0;
+      result.expanded.data()[i] = state_.node[i].stamp == closed_mark ? 1 : 0;
     }
   }
   if (end.status != PlanStatus::REACHED) {
@@ -301,9 +296,9 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
 
   // Step 4: walk the recorded moves back from the goal.
   result.status = PlanStatus::REACHED;
-  result.cost = state_.g[goal_id];
+  result.cost = state_.node[goal_id].g;
   const auto previous = [&](Index v) {
-    const Move& m = kMoves[state_.from[v]];
+    const Move& m = kMoves[state_.node[v].from];
     return v - m.dr * cols_ - m.dc;
   };
   Index count = 1;
@@ -316,7 +311,7 @@ AStarResult AStarPlanner::plan(const Cell& start, const Cell& goal, const Heuris
     result.path(i, 0) = v / cols_;
     result.path(i, 1) = v % cols_;
     if (v == start_id) break;
-    is_diagonal(state_.from[v]) ? ++diagonal : ++straight;
+    is_diagonal(state_.node[v].from) ? ++diagonal : ++straight;
   }
   // Counted, not summed, so the length is exactly a + b sqrt 2.
   result.length = static_cast<double>(straight) + kSqrt2 * static_cast<double>(diagonal);

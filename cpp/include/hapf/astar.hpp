@@ -119,19 +119,28 @@ class AStarPlanner {
   Index rows_;
   Index cols_;
   BandedDistanceTransform* row_gate_ = nullptr;
-  // Search state. stamp[i] is 2 * generation once cell i is on the open list and
-  // 2 * generation + 1 once it is expanded; any other value means "not seen in this
-  // query", so buffers need no clearing between queries. g and from (the move that
-  // reached the cell, 1 byte instead of an 8-byte parent index) are valid where seen.
-  // All three come zeroed from zeroed_array, and their pages are committed only where
+  // Search state, a Node per cell. stamp is 2 * generation once the cell is on the open
+  // list and 2 * generation + 1 once it is expanded; any other value means "not seen in
+  // this query", so the nodes need no clearing between queries. g and from (the move
+  // that reached the cell, 1 byte instead of an 8-byte parent index) are valid where
+  // seen. Why one array of nodes and not three arrays: a relaxation reads a neighbour's
+  // stamp and g and writes all three, and side by side they share a cache line; an
+  // expansion's three rows touched 9 lines of state instead of 15 (BM_AStar/8/1/1 0.92
+  // of the three arrays' time, BM_AStarOneShot/1 and /4 0.94 and 0.97, best of 5, 5
+  // rounds alternating), for 16 bytes a cell instead of 13 where the search goes.
+  // The nodes come zeroed from zeroed_array, and their pages are committed only where
   // the search goes (astar.cpp says why they may be huge). The open lists are kept
   // between queries too. Why: a search at x4 pushes about a million entries, and open
   // lists built afresh faulted in their pages on every query (13% of a query's time in
   // perf).
+  struct Node {
+    double g;             // cost from the start, where seen
+    std::uint32_t stamp;  // the generation mark above
+    std::uint8_t from;    // index into kMoves of the move that reached the cell
+  };
+  static_assert(sizeof(Node) == 16, "a node is 16 bytes: four to a cache line");
   struct SearchState {
-    Block<double> g;
-    Block<std::uint8_t> from;
-    Block<std::uint32_t> stamp;
+    Block<Node> node;
     std::uint32_t generation = 0;
     RadixHeap radix;
     FourAryHeap four_ary;
@@ -148,7 +157,7 @@ class AStarPlanner {
   static Spare& spare();
 
  public:
-  /// Cells up to which a destroyed planner's buffers (13 bytes a cell) are kept by its thread for the next planner of that size.
+  /// Cells up to which a destroyed planner's buffers (16 bytes a cell) are kept by its thread for the next planner of that size.
   static constexpr Index kSpareCells = Index{16} << 20;
   AStarPlanner(const AStarPlanner&) = delete;             ///< Not copyable: it owns its buffers.
   AStarPlanner& operator=(const AStarPlanner&) = delete;  ///< Not copyable.
