@@ -58,8 +58,11 @@ TEST(GridGraph, SuccessorsAndPredecessorsMatchBruteForceOnRandomMaps) {
           for (Index c = 0; c < cols; ++c) {
             const Index id = g.id({r, c});
             if (!g.is_free(id)) continue;
+            int last_move = -1;  // the moves come in kMoves order, inner cells and border ones alike
             g.for_each_successor(id, r, c, [&](int k, Index next, Index nr, Index nc) {
               EXPECT_EQ(next, nr * cols + nc);
+              EXPECT_GT(k, last_move);
+              last_move = k;
               out.insert({id, next, k});
             });
             g.for_each_predecessor(id, r, c, [&](int k, Index prev, Index pr, Index pc) {
