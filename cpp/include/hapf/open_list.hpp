@@ -49,12 +49,10 @@ inline bool before(const OpenEntry& a, const OpenEntry& b) {
 #endif
 }
 
-/// The order of the open lists' items: OpenEntry by its key, a bare tie key as a number.
+/// The order of the open lists' entries: by their key.
 struct OpenOrder {
   /// True if `a` pops before `b`.
   bool operator()(const OpenEntry& a, const OpenEntry& b) const { return before(a, b); }
-  /// True if `a` pops before `b`.
-  bool operator()(std::uint64_t a, std::uint64_t b) const { return a < b; }
 };
 
 /// Writes `e` into `slot`.
@@ -76,7 +74,7 @@ inline void store_item(OpenEntry& slot, const OpenEntry& e) {
 
 /// A 4-ary min-heap of Items under Order (a functor: true if its first argument pops first), for any order of pushes.
 /// Why 4-ary: half the levels of a binary heap, and the four children of a node lie side
-/// by side (64 bytes of OpenEntry, 32 of tie keys), so a sift-down reads one or two cache lines a level.
+/// by side (64 bytes of OpenEntry), so a sift-down reads one or two cache lines a level.
 template <typename Item, typename Order = OpenOrder>
 class QuaternaryHeap {
  public:
