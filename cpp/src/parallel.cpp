@@ -59,38 +59,53 @@ class Pool {
   }
   static void after_fork_in_child() { current() = new Pool(); }  // the copy is leaked
 
-  // Runs body over [0, n) in `pieces` chunks (at least `threads`): participant i (the
-  // caller is 0) runs chunk i, then each takes the next chunk not yet taken. Why more
-  // chunks than threads: the rows of a map differ in work (obstacles, open space), and
-  // with one chunk each the caller waited for the slower half (7% of the transform's
-  // samples at x8 in sched_yield). With `pieces` = threads every chunk has its thread.
+  // Runs body over [0, n) in `pieces` chunks (at least `threads`): the caller runs chunk
+  // 0, then it and the workers that join the round take the next chunk not yet taken.
+  // Why more chunks than threads: the rows of a map differ in work (obstacles, open
+  // space), and with one chunk each the caller waited for the slower half (7% of the
+  // transform's samples at x8 in sched_yield).
+  //
+  // Why joining instead of a chunk per worker: a worker that has gone to sleep takes
+  // about 0.2 ms to wake on this project's VM (a futex wake is an interprocessor
+  // interrupt), as long as a whole field assembly on map 1. The caller used to wait for
+  // every worker to check in, so a call that came more than the spin after the last one
+  // paid that wake-up even when it had done every chunk itself. Now the caller closes the
+  // round when its chunks run out and waits only for the workers that joined it; a worker
+  // that wakes after the round closed leaves it alone.
   bool try_run(int threads, Index n, Index pieces, const std::function<void(Index, Index)>& body) {
     std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
     if (!busy.owns_lock()) return false;
     ensure_workers(threads - 1);
     std::vector<std::exception_ptr> errors(static_cast<size_t>(threads));
-    // Publish the task, then the round (release): a worker that sees the round sees the task.
+    // 1. The task, published by the gate's opening (release): a worker that joins the
+    //    round (acquire) sees it.
     body_ = &body;
     errors_ = &errors;
     n_ = n;
     chunk_ = (n + pieces - 1) / pieces;
     pieces_ = (n + chunk_ - 1) / chunk_;
-    next_piece_.store(threads, std::memory_order_relaxed);
+    next_piece_.store(1, std::memory_order_relaxed);  // chunk 0 is the caller's
     failed_.store(false, std::memory_order_relaxed);
     active_ = threads - 1;
-    // Every worker checks in, an idle one at once: the next round cannot overlap this one.
-    pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+    done_.store(0, std::memory_order_relaxed);
+    const std::uint64_t round = round_.load(std::memory_order_relaxed) + 1;
+    gate_.store((round << kRoundShift) | kOpen, std::memory_order_release);
+    // 2. The round, announced to the workers that spin or sleep.
     {
       std::lock_guard<std::mutex> lock(mutex_);  // no lost wake-up for a worker about to sleep
-      round_.fetch_add(1, std::memory_order_release);
+      round_.store(round, std::memory_order_release);
     }
     wake_.notify_all();
+    // 3. The caller's share: chunk 0, then whatever no worker has taken.
     {
       const InTask in_task;
       run_pieces(0, errors[0]);
     }
-    // The workers finish within microseconds of this thread: spin, then yield.
-    for (int spins = 0; pending_.load(std::memory_order_acquire) != 0; ++spins) {
+    // 4. The round closes: no worker joins it from now on, and those that did finish
+    //    within a chunk (every chunk is taken by now). Spin, then yield.
+    const std::uint64_t gate = gate_.fetch_and(~kOpen, std::memory_order_acq_rel);
+    const auto joined = static_cast<int>(gate & kJoinedMask);
+    for (int spins = 0; done_.load(std::memory_order_acquire) != joined; ++spins) {
       if (spins > 4096) std::this_thread::yield();
     }
     body_ = nullptr;
@@ -116,7 +131,7 @@ class Pool {
       const int id = static_cast<int>(workers_.size()) + 1;
       // The current round is read here, before it is published: read in the new thread,
       // it could already be the next one, which the worker would then skip.
-      const unsigned long seen = round_.load(std::memory_order_acquire);
+      const std::uint64_t seen = round_.load(std::memory_order_acquire);
       workers_.emplace_back([this, id, seen] { work(id, seen); });
       workers_.back().detach();
     }
@@ -129,7 +144,7 @@ class Pool {
   // shared host, where a spinning worker takes CPU time from the threads that do work.
   // Measured (400 x 600 EDT against OpenCV's, alternating, 41 calls per trial, one noisy
   // hour): median ratio 1.06 with a 200 us spin, 0.66 with 20 us and 0.71 with 50 us.
-  void work(int id, unsigned long seen) {
+  void work(int id, std::uint64_t seen) {
     t_in_task = true;  // a worker runs nothing but tasks
     for (;;) {
       const auto spin_until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
@@ -141,20 +156,33 @@ class Pool {
         wake_.wait(lock, [&] { return round_.load(std::memory_order_acquire) != seen; });
       }
       seen = round_.load(std::memory_order_acquire);
-      if (id > active_) {  // not needed this round
-        pending_.fetch_sub(1, std::memory_order_acq_rel);
-        continue;
+      if (!join(seen)) continue;  // closed already, or a later round is being set up
+      if (id <= active_) {
+        run_pieces(next_piece_.fetch_add(1, std::memory_order_relaxed),
+                   (*errors_)[static_cast<size_t>(id)]);
       }
-      run_pieces(id, (*errors_)[static_cast<size_t>(id)]);
-      pending_.fetch_sub(1, std::memory_order_acq_rel);
+      done_.fetch_add(1, std::memory_order_release);
     }
   }
 
-  // Participant `id`'s share of the round: its own chunk, then chunks taken in turn,
+  // Counts this worker in round `round` if that round is still open: then the caller
+  // waits for it, and the task stays valid until it reports done.
+  bool join(std::uint64_t round) {
+    std::uint64_t gate = gate_.load(std::memory_order_acquire);
+    while ((gate >> kRoundShift) == (round & kRoundMask) && (gate & kOpen) != 0) {
+      if (gate_.compare_exchange_weak(gate, gate + 1, std::memory_order_acq_rel,
+                                      std::memory_order_acquire)) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // A participant's share of the round: `piece` (its first), then chunks taken in turn,
   // until none is left or a chunk has thrown (its error goes to `error`).
-  void run_pieces(Index id, std::exception_ptr& error) {
+  void run_pieces(Index piece, std::exception_ptr& error) {
     try {
-      for (Index piece = id; piece < pieces_ && !failed_.load(std::memory_order_relaxed);
+      for (; piece < pieces_ && !failed_.load(std::memory_order_relaxed);
            piece = next_piece_.fetch_add(1, std::memory_order_relaxed)) {
         const Index begin = piece * chunk_;
         const Index end = std::min(n_, begin + chunk_);
@@ -165,6 +193,13 @@ class Pool {
       failed_.store(true, std::memory_order_relaxed);
     }
   }
+
+  // The gate word: the round's low 32 bits in its high half, kOpen while workers may
+  // join, and below it the number of workers that joined.
+  static constexpr int kRoundShift = 32;
+  static constexpr std::uint64_t kRoundMask = 0xffffffffu;
+  static constexpr std::uint64_t kOpen = std::uint64_t{1} << 31;
+  static constexpr std::uint64_t kJoinedMask = kOpen - 1;
 
   std::mutex busy_;
   std::mutex mutex_;
@@ -178,8 +213,9 @@ class Pool {
   std::atomic<Index> next_piece_{0};
   std::atomic<bool> failed_{false};
   int active_ = 0;
-  std::atomic<int> pending_{0};
-  std::atomic<unsigned long> round_{0};
+  std::atomic<int> done_{0};             // joined workers that have finished the round
+  std::atomic<std::uint64_t> gate_{0};   // round, open, joined (kRoundShift, kOpen)
+  std::atomic<std::uint64_t> round_{0};  // the latest round, for workers to wake on
 };
 
 }  // namespace

@@ -85,10 +85,22 @@ TEST(ParallelFor, ConcurrentCallersBothFinish) {
   EXPECT_EQ(total.load(), 4 * 50 * 64);
 }
 
-// The thread ids that a pass of two chunks ran on (set_num_threads(2): two chunks, two threads).
+// Waits until `flag` is set, for at most 5 s: long enough for a sleeping worker to wake
+// on a loaded machine, short enough that a broken pool fails the test instead of hanging.
+void wait_for(const std::atomic<bool>& flag) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!flag.load() && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+}
+
+// The thread ids that a pass of two chunks ran on (set_num_threads(2): two chunks, two
+// threads). Chunk 0, the caller's, waits for chunk 1 to start, so that a worker takes
+// it: else the caller would take it itself once chunk 0 is done.
 std::vector<std::thread::id> chunk_threads() {
   std::vector<std::thread::id> ids(2);
+  std::atomic<bool> second_started{false};
   parallel_for(2, 1, [&](Index b, Index e) {
+    if (b == 1) second_started = true;
+    if (b == 0 && e == 1) wait_for(second_started);
     for (Index i = b; i < e; ++i) ids[static_cast<size_t>(i)] = std::this_thread::get_id();
   });
   return ids;
@@ -99,10 +111,25 @@ TEST(RunBoth, RunsBothBesideEachOtherOrInTurn) {
   set_num_threads(2);
   std::thread::id first_on;
   std::thread::id second_on;
-  run_both([&] { first_on = std::this_thread::get_id(); },
-           [&] { second_on = std::this_thread::get_id(); });
+  std::atomic<bool> second_started{false};
+  // The first waits for the second to start: a worker, once awake, takes it.
+  run_both(
+      [&] {
+        first_on = std::this_thread::get_id();
+        wait_for(second_started);
+      },
+      [&] {
+        second_on = std::this_thread::get_id();
+        second_started = true;
+      });
   EXPECT_EQ(first_on, std::this_thread::get_id());  // the caller runs the first
   EXPECT_NE(second_on, std::this_thread::get_id());  // a worker the second
+  // Without waiting, both run, the first on the caller (the second wherever it was taken).
+  second_on = std::thread::id();
+  run_both([&] { first_on = std::this_thread::get_id(); },
+           [&] { second_on = std::this_thread::get_id(); });
+  EXPECT_EQ(first_on, std::this_thread::get_id());
+  EXPECT_NE(second_on, std::thread::id());
   set_num_threads(1);
   std::vector<int> order;
   run_both([&] { order.push_back(1); }, [&] { order.push_back(2); });
@@ -110,6 +137,31 @@ TEST(RunBoth, RunsBothBesideEachOtherOrInTurn) {
   set_num_threads(2);
   EXPECT_THROW(run_both([] { throw std::runtime_error("first"); }, [] {}), std::runtime_error);
   EXPECT_THROW(run_both([] {}, [] { throw std::out_of_range("second"); }), std::out_of_range);
+  set_num_threads(0);
+}
+
+// A worker that wakes after its round closed (the caller took every chunk) leaves the
+// round alone: no chunk of a loop runs after the loop returned, and every chunk runs
+// once. The pauses let the worker fall asleep, so that it wakes late; under
+// AddressSanitizer a late worker reading the returned loop's task would also be caught
+// touching the freed counts.
+TEST(ParallelFor, ALateWorkerNeverRunsAClosedRound) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // past any contention window
+  set_num_threads(2);
+  static std::atomic<int> running_loop{-1};
+  std::atomic<int> strays{0};
+  for (int loop = 0; loop < 400; ++loop) {
+    if (loop % 8 == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    auto hits = std::make_unique<std::vector<std::atomic<int>>>(64);
+    running_loop = loop;
+    parallel_for(64, 1, [&, loop](Index b, Index e) {
+      if (running_loop.load() != loop) ++strays;
+      for (Index i = b; i < e; ++i) ++(*hits)[static_cast<size_t>(i)];
+    });
+    running_loop = -1;
+    for (auto& h : *hits) ASSERT_EQ(h.load(), 1) << "loop " << loop;
+  }
+  EXPECT_EQ(strays.load(), 0);
   set_num_threads(0);
 }
 
