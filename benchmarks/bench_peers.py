@@ -36,6 +36,7 @@ import statistics
 import subprocess
 import sys
 import textwrap
+import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -259,8 +260,24 @@ def memory_per_cell(scale: int) -> float:
     return float(done.stdout.split()[0])
 
 
+_control_arrays = threading.local()
+
+
+def control_kernel() -> None:
+    """The host control: np.sin over 16,384 float64 four times, on the calling thread's
+    own arrays (128 KiB each, in its core's L2), about 1 ms; the GIL is released inside."""
+    arrays = getattr(_control_arrays, "xy", None)
+    if arrays is None:
+        x = np.linspace(0.0, 100.0, 16384)
+        arrays = _control_arrays.xy = (x, np.empty_like(x))
+    x, y = arrays
+    for _ in range(4):
+        np.sin(x, out=y)
+
+
 def batch_speedup(scale: int, runs: int) -> dict[str, float]:
-    """Wall time of ``runs`` independent hybrid plans on 1 and on 2 threads."""
+    """Wall time of ``runs`` independent hybrid plans on 1 and on 2 threads, and in the same
+    rounds the host control (``control_kernel``, 16 calls) on 1 and on 2 threads."""
     pr = problem(scale)
 
     def one(_: int) -> None:
@@ -268,12 +285,18 @@ def batch_speedup(scale: int, runs: int) -> dict[str, float]:
 
     hapf.set_num_threads(1)  # one core per plan, so that the threads are the parallelism
     times: dict[int, list[float]] = {1: [], 2: []}
+    control: dict[int, list[float]] = {1: [], 2: []}
     try:
         with ThreadPoolExecutor(1) as one_pool, ThreadPoolExecutor(2) as two_pool:
             pools = {1: one_pool, 2: two_pool}
             for pool in pools.values():
                 list(pool.map(one, range(4)))  # warm up
+                list(pool.map(lambda _: control_kernel(), range(4)))
             for _ in range(5):  # alternating, medians
+                for workers, pool in pools.items():
+                    t0 = time.perf_counter()
+                    list(pool.map(lambda _: control_kernel(), range(16)))
+                    control[workers].append(time.perf_counter() - t0)
                 for workers, pool in pools.items():
                     t0 = time.perf_counter()
                     list(pool.map(one, range(runs)))
@@ -282,6 +305,7 @@ def batch_speedup(scale: int, runs: int) -> dict[str, float]:
         hapf.set_num_threads(0)
     result = {f"{w} thread(s) s": statistics.median(ts) for w, ts in times.items()}
     result["speed-up"] = result["1 thread(s) s"] / result["2 thread(s) s"]
+    result["host control speed-up"] = statistics.median(control[1]) / statistics.median(control[2])
     return result
 
 
@@ -307,7 +331,9 @@ def markdown(rows: list[dict[str, Any]], memory: dict[int, float], batch: dict[s
                      f"{per_cell:.1f} bytes per cell.")
     lines.append(f"- {int(batch['runs'])} independent hybrid plans at x{int(batch['scale'])}: "
                  f"{batch['1 thread(s) s']:.2f} s on 1 thread, {batch['2 thread(s) s']:.2f} s "
-                 f"on 2 threads: {batch['speed-up']:.2f}x (the GIL is released in every call).")
+                 f"on 2 threads: {batch['speed-up']:.2f}x (the GIL is released in every call); "
+                 f"the host control in the same rounds (benchmarks/bench_peers.py, "
+                 f"control_kernel): {batch['host control speed-up']:.2f}x.")
     return "\n".join(lines) + "\n"
 
 

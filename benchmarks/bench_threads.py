@@ -22,6 +22,13 @@ interleaved with the default ones, to tell apart what limits the default figure:
 - ``2 threads, default / serial``: the time of two callers with the pool at its default
   over their time with it off. Near 1 or below, concurrent callers are not slowed by the
   pool: it yields to them. Well above 1, its workers fight the callers for the cores.
+- ``host control``: in the same rounds, the same 1- and 2-thread pools run a numpy kernel
+  that releases the GIL and stays in each core's L2 cache (bench_peers.control_kernel:
+  np.sin over 16,384 float64, each thread on arrays of its own). It has no shared data,
+  no allocation and no hapf code: what it gains is what this host gives two busy threads
+  at that moment. Why it is there: on this project's 2-core VM two C++ threads of a pure
+  arithmetic loop gained 1.6x in one minute and 2.0x in the next, and a ratio of hapf's
+  alone cannot tell such a minute from a fault of hapf's.
 
 Writes benchmarks/results/threads.md and threads.json.
 """
@@ -39,15 +46,16 @@ from typing import Any
 import hapf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_peers import problem, write_results
+from bench_peers import control_kernel, problem, write_results
 
 
 def speedup(fn: Callable[[], Any], runs: int, rounds: int = 9) -> dict[str, float]:
     """Median wall times of ``runs`` calls on 1 and on 2 threads, with hapf's pool at its
-    default and with it off (``set_num_threads(1)``), the four interleaved round by round."""
+    default and with it off (``set_num_threads(1)``), the four interleaved round by round,
+    and in the same rounds the host control (``control_kernel``) on 1 and on 2 threads."""
     settings = {"default": 0, "serial": 1}
     times: dict[tuple[str, int], list[float]] = {
-        (name, workers): [] for name in settings for workers in (1, 2)}
+        (name, workers): [] for name in (*settings, "control") for workers in (1, 2)}
     with ThreadPoolExecutor(1) as one, ThreadPoolExecutor(2) as two:
         pools = {1: one, 2: two}
         try:
@@ -55,7 +63,13 @@ def speedup(fn: Callable[[], Any], runs: int, rounds: int = 9) -> dict[str, floa
                 hapf.set_num_threads(threads)
                 for pool in pools.values():
                     list(pool.map(lambda _: fn(), range(4)))  # warm up
+            for pool in pools.values():
+                list(pool.map(lambda _: control_kernel(), range(4)))
             for _ in range(rounds):
+                for workers, pool in pools.items():
+                    t0 = time.perf_counter()
+                    list(pool.map(lambda _: control_kernel(), range(16)))
+                    times["control", workers].append(time.perf_counter() - t0)
                 for name, threads in settings.items():
                     hapf.set_num_threads(threads)
                     for workers, pool in pools.items():
@@ -75,7 +89,8 @@ def speedup(fn: Callable[[], Any], runs: int, rounds: int = 9) -> dict[str, floa
             "serial_one_thread_s": m["serial", 1], "serial_two_threads_s": m["serial", 2],
             "serial_speedup": paired(("serial", 1), ("serial", 2)),
             "lone_caller_p": p, "bound": 2.0 / p,
-            "two_threads_default_over_serial": paired(("default", 2), ("serial", 2))}
+            "two_threads_default_over_serial": paired(("default", 2), ("serial", 2)),
+            "host_control_speedup": paired(("control", 1), ("control", 2))}
 
 
 def calls(scale: int) -> dict[str, tuple[Callable[[], Any], int]]:
@@ -102,15 +117,19 @@ def main() -> int:
              "`set_num_threads(1)`, in the same rounds. p is a lone caller's gain from the pool,",
              "2 / p the most two serial callers can gain over it, and the last column two",
              "callers' time with the pool at its default over their time with it off.",
+             "The host control is a numpy kernel with the GIL released and nothing shared",
+             "(np.sin in each core's L2 cache), on the same pools in the same rounds: what",
+             "this host gave two busy threads in those minutes.",
              "",
              "| call | scale | calls | 1 thread (s) | 2 threads (s) | speed-up "
-             "| serial speed-up | p | 2 / p | 2 threads, default / serial |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| serial speed-up | p | 2 / p | 2 threads, default / serial | host control |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['call']} | x{r['scale']} | {r['runs']} | {r['one_thread_s']:.3f} | "
                      f"{r['two_threads_s']:.3f} | {r['speedup']:.2f}x | "
                      f"{r['serial_speedup']:.2f}x | {r['lone_caller_p']:.2f} | "
-                     f"{r['bound']:.2f} | {r['two_threads_default_over_serial']:.2f} |")
+                     f"{r['bound']:.2f} | {r['two_threads_default_over_serial']:.2f} | "
+                     f"{r['host_control_speedup']:.2f}x |")
     text = "\n".join(lines) + "\n"
     write_results("threads", text, rows)
     return 0
