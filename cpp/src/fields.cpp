@@ -11,6 +11,12 @@
 #include <stdexcept>
 #include <utility>
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace hapf {
 namespace {
 
@@ -85,17 +91,106 @@ double repulsive_potential(double distance, const FieldParams& params) {
 
 namespace {
 
+// One row of assemble_rows for a finite reach and a nonzero repulsive gain, the common
+// case, in one loop: for each cell rho, U_rep by repulsive_potential's cases and
+// arithmetic, U_att = half_xi (dc^2 + dr^2) and their sum, stored where the pointers are
+// not null. Why one loop: the Eigen form of the other cases computes rho, U_rep and U_att
+// into row buffers and then adds them, four passes over the row; here every value stays
+// in a register. Four cells a step where AVX is there, else two (SSE2), and a step
+// whose cells all lie beyond the reach, where U_rep is exactly 0 (most cells of a map),
+// skips its division. The operations and their order are the same in the lanes and in the scalar
+// loop (no FMA: the build has -ffp-contract=off), and no lane's value depends on its
+// neighbours, so every cell equals repulsive_potential bit for bit.
+void assemble_row_in_reach(const double* d, const double* dc2, Index cols, double dr2,
+                           const FieldParams& params, bool power_of_two, bool with_attractive,
+                           double* attractive, double* repulsive, double* total) {
+  const double half_xi = 0.5 * params.attractive_gain;
+  const double half_eta = 0.5 * params.repulsive_gain;
+  const double rho0 = params.influence_distance;
+  // d / s is d * (1 / s) exactly when s is a power of two (is_power_of_two_scale).
+  const double scale = power_of_two ? 1.0 / params.distance_scale : params.distance_scale;
+  const double offset = params.distance_offset;
+  Index c = 0;
+#if defined(__AVX__)
+  const __m256d v_scale = _mm256_set1_pd(scale);
+  const __m256d v_offset = _mm256_set1_pd(offset);
+  const __m256d v_rho0 = _mm256_set1_pd(rho0);
+  const __m256d v_half_eta = _mm256_set1_pd(half_eta);
+  const __m256d v_half_xi = _mm256_set1_pd(half_xi);
+  const __m256d v_dr2 = _mm256_set1_pd(dr2);
+  const __m256d v_inf = _mm256_set1_pd(kInf);
+  const __m256d v_zero = _mm256_setzero_pd();
+  for (; c + 4 <= cols; c += 4) {
+    const __m256d dist = _mm256_loadu_pd(d + c);
+    const __m256d rho = _mm256_add_pd(
+        power_of_two ? _mm256_mul_pd(dist, v_scale) : _mm256_div_pd(dist, v_scale), v_offset);
+    // An ordered compare: a NaN rho lies outside the reach, as in the scalar loop.
+    const __m256d inside = _mm256_cmp_pd(rho, v_rho0, _CMP_LT_OQ);
+    __m256d rep = v_zero;
+    if (_mm256_movemask_pd(inside) != 0) {
+      const __m256d excess =
+          _mm256_div_pd(_mm256_sub_pd(v_rho0, rho), _mm256_mul_pd(rho, v_rho0));
+      rep = _mm256_and_pd(inside, _mm256_mul_pd(_mm256_mul_pd(v_half_eta, excess), excess));
+      rep = _mm256_blendv_pd(rep, v_inf, _mm256_cmp_pd(rho, v_zero, _CMP_EQ_OQ));
+    }
+    const __m256d att = _mm256_mul_pd(v_half_xi, _mm256_add_pd(_mm256_loadu_pd(dc2 + c), v_dr2));
+    _mm256_storeu_pd(total + c, with_attractive ? _mm256_add_pd(att, rep) : rep);
+    if (attractive) _mm256_storeu_pd(attractive + c, att);
+    if (repulsive) _mm256_storeu_pd(repulsive + c, rep);
+  }
+#elif defined(__SSE2__)
+  // The same two cells a step (x86-64 without AVX); the blend is and/andnot/or.
+  const __m128d v_scale = _mm_set1_pd(scale);
+  const __m128d v_offset = _mm_set1_pd(offset);
+  const __m128d v_rho0 = _mm_set1_pd(rho0);
+  const __m128d v_half_eta = _mm_set1_pd(half_eta);
+  const __m128d v_half_xi = _mm_set1_pd(half_xi);
+  const __m128d v_dr2 = _mm_set1_pd(dr2);
+  const __m128d v_inf = _mm_set1_pd(kInf);
+  const __m128d v_zero = _mm_setzero_pd();
+  for (; c + 2 <= cols; c += 2) {
+    const __m128d dist = _mm_loadu_pd(d + c);
+    const __m128d rho =
+        _mm_add_pd(power_of_two ? _mm_mul_pd(dist, v_scale) : _mm_div_pd(dist, v_scale), v_offset);
+    const __m128d inside = _mm_cmplt_pd(rho, v_rho0);  // ordered: false for NaN
+    __m128d rep = v_zero;
+    if (_mm_movemask_pd(inside) != 0) {
+      const __m128d excess = _mm_div_pd(_mm_sub_pd(v_rho0, rho), _mm_mul_pd(rho, v_rho0));
+      rep = _mm_and_pd(inside, _mm_mul_pd(_mm_mul_pd(v_half_eta, excess), excess));
+      const __m128d barrier = _mm_cmpeq_pd(rho, v_zero);
+      rep = _mm_or_pd(_mm_andnot_pd(barrier, rep), _mm_and_pd(barrier, v_inf));
+    }
+    const __m128d att = _mm_mul_pd(v_half_xi, _mm_add_pd(_mm_loadu_pd(dc2 + c), v_dr2));
+    _mm_storeu_pd(total + c, with_attractive ? _mm_add_pd(att, rep) : rep);
+    if (attractive) _mm_storeu_pd(attractive + c, att);
+    if (repulsive) _mm_storeu_pd(repulsive + c, rep);
+  }
+#endif
+  for (; c < cols; ++c) {
+    const double rho = (power_of_two ? d[c] * scale : d[c] / scale) + offset;
+    double rep = 0.0;
+    if (rho < rho0) {  // rho0 > 0, so rho = 0 is inside: there the barrier is infinite
+      const double excess = (rho0 - rho) / (rho * rho0);
+      rep = rho == 0.0 ? kInf : (half_eta * excess) * excess;
+    }
+    const double att = half_xi * (dc2[c] + dr2);
+    total[c] = with_attractive ? att + rep : rep;
+    if (attractive) attractive[c] = att;
+    if (repulsive) repulsive[c] = rep;
+  }
+}
+
 // Rows [r0, r1) of U_att and U_rep (either may be null) and of their sum, from the
 // distance, fused in one pass so that each cell is read once. Why fused: the arrays
-// written are the whole cost; numpy's version makes about ten passes. Written as
-// whole-row selects, without branches, so that the compiler vectorises it; the result
-// equals repulsive_potential() cell for cell (checked by the tests).
+// written are the whole cost; numpy's version makes about ten passes. A finite reach
+// with a repulsive gain takes assemble_row_in_reach; the other cases are whole-row
+// selects without branches, which the compiler vectorises. The result equals
+// repulsive_potential() cell for cell (checked by the tests).
 void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& params, Index r0,
                    Index r1, double* attractive, double* repulsive, double* total,
                    bool with_attractive, Index c0 = 0, Index c1 = -1) {
   // Columns [c0, c1) of each row (all by default); the outputs are full-width arrays.
   using Row = Eigen::Array<double, 1, Eigen::Dynamic>;
-  constexpr Index kBlock = 32;  // cells tested together for the reach
   const Index width = distance.cols();
   if (c1 < 0) c1 = width;
   const Index cols = c1 - c0;
@@ -109,39 +204,34 @@ void assemble_rows(FieldView distance, const Cell& goal, const FieldParams& para
     const double dc = static_cast<double>(c0 + c - goal.col);
     dc2(c) = dc * dc;
   }
-  // Row buffers allocated once per call, not per row.
-  Row rep(cols), rho(cols), att(cols);
   const double rho0 = params.influence_distance;
+  // Row buffers of the Eigen form, allocated once per call, not per row.
+  const bool in_reach_form = half_eta != 0.0 && !std::isinf(rho0);
+  Row rep(in_reach_form ? 0 : cols), rho(in_reach_form ? 0 : cols), att(in_reach_form ? 0 : cols);
   for (Index r = r0; r < r1; ++r) {
     const double dr = static_cast<double>(r - goal.row);
+    if (in_reach_form) {
+      const Index at = r * width + c0;
+      assemble_row_in_reach(distance.data() + r * distance.outerStride() + c0, dc2.data(), cols,
+                            dr * dr, params, power_of_two, with_attractive,
+                            attractive ? attractive + at : nullptr,
+                            repulsive ? repulsive + at : nullptr, total + at);
+      continue;
+    }
     const Eigen::Map<const Row> d(distance.data() + r * distance.outerStride() + c0, cols);
     if (power_of_two) {
       rho = d * inverse_scale + params.distance_offset;
     } else {
       rho = d / params.distance_scale + params.distance_offset;
     }
-    // The same cases and arithmetic as repulsive_potential, a row at a time.
+    // The other cases, with repulsive_potential's arithmetic, a row at a time.
     if (half_eta == 0.0) {
       rep = (rho == 0.0).select(kInf, Row::Zero(cols));
-    } else if (std::isinf(rho0)) {
-      // The excess 1/rho - 1/rho0, then (half_eta * excess) * excess in that order, so
-      // that the roundings are repulsive_potential's.
+    } else {
+      // An unbounded reach: the excess 1/rho - 1/rho0 is 1/rho, then (half_eta * excess)
+      // * excess in that order, so that the roundings are repulsive_potential's.
       rep = rho.inverse();
       rep = (rho == 0.0).select(kInf, (rho < rho0).select((half_eta * rep) * rep, 0.0));
-    } else {
-      // Why in blocks: most cells lie beyond the reach rho0, where U_rep is exactly 0,
-      // and a block with none inside it skips the two divisions per cell.
-      for (Index b = 0; b < cols; b += kBlock) {
-        const Index n = std::min(kBlock, cols - b);
-        auto rb = rho.segment(b, n);
-        auto out = rep.segment(b, n);
-        if ((rb < rho0).any()) {
-          out = (rho0 - rb) / (rb * rho0);
-          out = (rb == 0.0).select(kInf, (rb < rho0).select((half_eta * out) * out, 0.0));
-        } else {
-          out.setZero();  // rho >= rho0 > 0 throughout: no barrier, no repulsion
-        }
-      }
     }
     const Index at = r * width + c0;
     Eigen::Map<Row> out(total + at, cols);
