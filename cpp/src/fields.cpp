@@ -1,6 +1,7 @@
 #include "hapf/fields.hpp"
 
 #include "hapf/distance_transform.hpp"
+#include "hapf/field_pool.hpp"
 #include "hapf/memory.hpp"
 #include "hapf/parallel.hpp"
 
@@ -330,6 +331,13 @@ void gradient(FieldView field, Eigen::Ref<FieldArray> d_row, Eigen::Ref<FieldArr
   });
 }
 
+Fields::~Fields() {
+  // Moved-from fields hold empty arrays, which the pool ignores.
+  for (FieldArray* a : {&distance, &attractive, &repulsive, &total, &gradient_row, &gradient_col}) {
+    recycle_field(*a);
+  }
+}
+
 Fields fields_from_distance(FieldArray distance, const Cell& goal, const FieldParams& params) {
   params.validate();
   require_non_empty(distance.rows(), distance.cols(), "distance");
@@ -339,8 +347,11 @@ Fields fields_from_distance(FieldArray distance, const Cell& goal, const FieldPa
   Fields f;
   f.goal = goal;
   f.params = params;
+  // Why from the pool: five fresh arrays of map 1 are 2,400 pages, each zeroed and mapped
+  // by the kernel on first touch; that was 5.8 ms of a 7.0 ms compute_fields in a loop
+  // (2,781 page faults a call), five times the work itself. Fields hand them back.
   for (FieldArray* a : {&f.attractive, &f.repulsive, &f.total, &f.gradient_row, &f.gradient_col}) {
-    *a = dense_field(rows, cols);
+    *a = pooled_field(rows, cols);
   }
   parallel_for(rows, std::max<Index>(1, kGrainCells / cols), [&](Index r0, Index r1) {
     assemble_rows(distance, goal, params, r0, r1, f.attractive.data(), f.repulsive.data(),
@@ -357,7 +368,9 @@ Fields compute_fields(OccupancyView occupancy, const Cell& goal, const FieldPara
   require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
   require_in_bounds(occupancy.rows(), occupancy.cols(), goal, "goal");
   require_memory(occupancy.rows(), occupancy.cols(), 6 * 8.0 + 4.0, "compute_fields");
-  return fields_from_distance(distance_transform(occupancy), goal, params);
+  FieldArray distance = pooled_field(occupancy.rows(), occupancy.cols());
+  distance_transform_into(occupancy, distance);
+  return fields_from_distance(std::move(distance), goal, params);
 }
 
 }  // namespace hapf

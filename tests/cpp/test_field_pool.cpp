@@ -1,6 +1,7 @@
 #include "hapf/field_pool.hpp"
 
 #include "hapf/distance_transform.hpp"
+#include "hapf/fields.hpp"
 #include "hapf/hybrid.hpp"
 #include "hapf/paper_maps.hpp"
 
@@ -104,6 +105,44 @@ TEST(FieldPool, HybridResultsRecycleTheirFields) {
   const HybridResult taken = std::move(third);
   EXPECT_EQ(taken.cost, second.cost);
   EXPECT_EQ(third.potential_field().size(), 0);  // NOLINT(bugprone-use-after-move)
+}
+
+// compute_fields' six arrays come from the pool and go back to it when the Fields die;
+// the next call of that size takes them, with the same fields bit for bit. A copy has
+// arrays of its own, and a moved-from Fields hands nothing back twice.
+TEST(FieldPool, FieldsRecycleTheirArrays) {
+  clear_field_pool();
+  OccupancyArray occ = OccupancyArray::Zero(600, 900);  // 4.3 MB an array
+  add_rectangle(occ, 100, 500, 400, 420);
+  const Cell goal{300, 800};
+  const std::size_t bytes = std::size_t{600 * 900 * 8};
+  const auto same = [&](const FieldArray& a, const FieldArray& b) {
+    return std::memcmp(a.data(), b.data(), sizeof(double) * occ.size()) == 0;
+  };
+  Fields first_copy;
+  {
+    const Fields first = compute_fields(occ, goal, FieldParams::paper_table2());
+    first_copy = first;
+    EXPECT_EQ(field_pool_bytes(), 0u);
+  }
+  EXPECT_EQ(field_pool_bytes(), 6 * bytes);  // the copy keeps its own six
+  {
+    const Fields second = compute_fields(occ, goal, FieldParams::paper_table2());
+    EXPECT_EQ(field_pool_bytes(), 0u);  // all six taken again
+    for (const auto& [a, b] : {std::pair{&second.distance, &first_copy.distance},
+                               std::pair{&second.attractive, &first_copy.attractive},
+                               std::pair{&second.repulsive, &first_copy.repulsive},
+                               std::pair{&second.total, &first_copy.total},
+                               std::pair{&second.gradient_row, &first_copy.gradient_row},
+                               std::pair{&second.gradient_col, &first_copy.gradient_col}}) {
+      EXPECT_TRUE(same(*a, *b));
+    }
+    Fields moved = compute_fields(occ, goal, FieldParams::paper_table2());
+    const Fields taken = std::move(moved);
+    EXPECT_EQ(moved.total.size(), 0);  // NOLINT(bugprone-use-after-move)
+  }
+  EXPECT_EQ(field_pool_bytes(), 12 * bytes);  // second's and taken's, none twice
+  clear_field_pool();
 }
 
 }  // namespace

@@ -49,6 +49,14 @@ struct FieldParams {
 
 /// The fields of one map and goal, each grid-shaped.
 struct Fields {
+  /// Copyable and movable like any value; only the destructor is user-declared.
+  Fields() = default;
+  Fields(const Fields&) = default;
+  Fields(Fields&&) = default;
+  Fields& operator=(const Fields&) = default;
+  Fields& operator=(Fields&&) = default;
+  /// Hands the arrays' buffers to the field pool (field_pool.hpp) for the next call.
+  ~Fields();
   FieldArray distance;      ///< Euclidean distance to the nearest obstacle, in cells.
   FieldArray attractive;    ///< U_att.
   FieldArray repulsive;     ///< U_rep; +inf where rho is 0.
