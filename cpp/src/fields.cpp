@@ -99,9 +99,9 @@ namespace {
 // into row buffers and then adds them, four passes over the row; here every value stays
 // in a register. Four cells a step where AVX is there, else two (SSE2), and a step
 // whose cells all lie beyond the reach, where U_rep is exactly 0 (most cells of a map),
-// skips its division. The operations and their order are the same in the lanes and in the scalar
-// loop (no FMA: the build has -ffp-contract=off), and no lane's value depends on its
-// neighbours, so every cell equals repulsive_potential bit for bit.
+// skips its division. The operations and their order are the same in the lanes and in
+// the scalar loop (no FMA: the build has -ffp-contract=off), and no lane's value depends
+// on its neighbours, so every cell equals repulsive_potential bit for bit.
 void assemble_row_in_reach(const double* d, const double* dc2, Index cols, double dr2,
                            const FieldParams& params, bool power_of_two, bool with_attractive,
                            double* attractive, double* repulsive, double* total) {

@@ -65,13 +65,14 @@ class Pool {
   // space), and with one chunk each the caller waited for the slower half (7% of the
   // transform's samples at x8 in sched_yield).
   //
-  // Why joining instead of a chunk per worker: a worker that has gone to sleep takes
-  // about 0.2 ms to wake on this project's VM (a futex wake is an interprocessor
-  // interrupt), as long as a whole field assembly on map 1. The caller used to wait for
-  // every worker to check in, so a call that came more than the spin after the last one
-  // paid that wake-up even when it had done every chunk itself. Now the caller closes the
-  // round when its chunks run out and waits only for the workers that joined it; a worker
-  // that wakes after the round closed leaves it alone.
+  // Why joining instead of a chunk per worker: the caller used to wait for every worker
+  // to check in, even when it had done every chunk itself, so a worker that was slow to
+  // run held it: one asleep (woken in 6 to 10 us on this project's VM, idle) or one whose
+  // core another thread or process had taken (until the scheduler gave it a turn). Now
+  // the caller closes the round when its chunks run out and waits only for the workers
+  // that joined it; a worker that wakes after the round closed leaves it alone. With a
+  // busy process on the other core, a field assembly on map 1 took 413 instead of 429 us
+  // (medians of 10 runs, alternating).
   bool try_run(int threads, Index n, Index pieces, const std::function<void(Index, Index)>& body) {
     std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
     if (!busy.owns_lock()) return false;
