@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <utility>
 
@@ -142,6 +143,40 @@ TEST(FieldPool, FieldsRecycleTheirArrays) {
     EXPECT_EQ(moved.total.size(), 0);  // NOLINT(bugprone-use-after-move)
   }
   EXPECT_EQ(field_pool_bytes(), 12 * bytes);  // second's and taken's, none twice
+  clear_field_pool();
+}
+
+// Kept buffers hold whatever their last owner left: compute_fields writes every cell of
+// the six it takes. Six buffers of NaN in the pool, then the fields of another map of the
+// same shape (another goal, offset, scale and reach), against the same fields computed
+// with an empty pool.
+TEST(FieldPool, FieldsOnKeptBuffersWriteEveryCell) {
+  OccupancyArray occ = OccupancyArray::Zero(500, 700);  // 2.8 MB an array
+  add_rectangle(occ, 50, 200, 300, 260);
+  add_rectangle(occ, 350, 400, 380, 690);
+  FieldParams params = FieldParams::paper_table2();
+  params.distance_scale = 3.0;
+  params.distance_offset = 0.5;
+  params.influence_distance = 7.5;
+  const Cell goal{450, 20};
+  clear_field_pool();
+  const Fields fresh = compute_fields(occ, goal, params);
+  for (int i = 0; i < 6; ++i) {
+    FieldArray garbage = FieldArray::Constant(500, 700, std::nan(""));
+    recycle_field(garbage);
+  }
+  ASSERT_EQ(field_pool_bytes(), std::size_t{6 * 500 * 700 * 8});
+  const Fields kept = compute_fields(occ, goal, params);
+  EXPECT_EQ(field_pool_bytes(), 0u);  // all six came from the pool
+  for (const auto& [a, b] : {std::pair{&kept.distance, &fresh.distance},
+                             std::pair{&kept.attractive, &fresh.attractive},
+                             std::pair{&kept.repulsive, &fresh.repulsive},
+                             std::pair{&kept.total, &fresh.total},
+                             std::pair{&kept.gradient_row, &fresh.gradient_row},
+                             std::pair{&kept.gradient_col, &fresh.gradient_col}}) {
+    EXPECT_EQ(std::memcmp(a->data(), b->data(), sizeof(double) * occ.size()), 0);
+    EXPECT_FALSE(a->isNaN().any());
+  }
   clear_field_pool();
 }
 
