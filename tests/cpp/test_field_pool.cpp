@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -108,6 +109,11 @@ TEST(FieldPool, HybridResultsRecycleTheirFields) {
   EXPECT_EQ(third.potential_field().size(), 0);  // NOLINT(bugprone-use-after-move)
 }
 
+// The six arrays of a Fields, in declaration order.
+std::array<const FieldArray*, 6> arrays(const Fields& f) {
+  return {&f.distance, &f.attractive, &f.repulsive, &f.total, &f.gradient_row, &f.gradient_col};
+}
+
 // compute_fields' six arrays come from the pool and go back to it when the Fields die;
 // the next call of that size takes them, with the same fields bit for bit. A copy has
 // arrays of its own, and a moved-from Fields hands nothing back twice.
@@ -130,14 +136,7 @@ TEST(FieldPool, FieldsRecycleTheirArrays) {
   {
     const Fields second = compute_fields(occ, goal, FieldParams::paper_table2());
     EXPECT_EQ(field_pool_bytes(), 0u);  // all six taken again
-    for (const auto& [a, b] : {std::pair{&second.distance, &first_copy.distance},
-                               std::pair{&second.attractive, &first_copy.attractive},
-                               std::pair{&second.repulsive, &first_copy.repulsive},
-                               std::pair{&second.total, &first_copy.total},
-                               std::pair{&second.gradient_row, &first_copy.gradient_row},
-                               std::pair{&second.gradient_col, &first_copy.gradient_col}}) {
-      EXPECT_TRUE(same(*a, *b));
-    }
+    for (size_t i = 0; i < 6; ++i) EXPECT_TRUE(same(*arrays(second)[i], *arrays(first_copy)[i]));
     Fields moved = compute_fields(occ, goal, FieldParams::paper_table2());
     const Fields taken = std::move(moved);
     EXPECT_EQ(moved.total.size(), 0);  // NOLINT(bugprone-use-after-move)
@@ -168,14 +167,10 @@ TEST(FieldPool, FieldsOnKeptBuffersWriteEveryCell) {
   ASSERT_EQ(field_pool_bytes(), std::size_t{6 * 500 * 700 * 8});
   const Fields kept = compute_fields(occ, goal, params);
   EXPECT_EQ(field_pool_bytes(), 0u);  // all six came from the pool
-  for (const auto& [a, b] : {std::pair{&kept.distance, &fresh.distance},
-                             std::pair{&kept.attractive, &fresh.attractive},
-                             std::pair{&kept.repulsive, &fresh.repulsive},
-                             std::pair{&kept.total, &fresh.total},
-                             std::pair{&kept.gradient_row, &fresh.gradient_row},
-                             std::pair{&kept.gradient_col, &fresh.gradient_col}}) {
-    EXPECT_EQ(std::memcmp(a->data(), b->data(), sizeof(double) * occ.size()), 0);
-    EXPECT_FALSE(a->isNaN().any());
+  for (size_t i = 0; i < 6; ++i) {
+    const FieldArray& a = *arrays(kept)[i];
+    EXPECT_EQ(std::memcmp(a.data(), arrays(fresh)[i]->data(), sizeof(double) * occ.size()), 0);
+    EXPECT_FALSE(a.isNaN().any());
   }
   clear_field_pool();
 }
