@@ -275,6 +275,16 @@ def control_kernel() -> None:
         np.sin(x, out=y)
 
 
+def control_round(pools: dict[int, ThreadPoolExecutor], calls: int = 16) -> dict[int, float]:
+    """Seconds of ``calls`` control_kernel calls on each pool, by its number of threads."""
+    seconds = {}
+    for workers, pool in pools.items():
+        t0 = time.perf_counter()
+        list(pool.map(lambda _: control_kernel(), range(calls)))
+        seconds[workers] = time.perf_counter() - t0
+    return seconds
+
+
 def batch_speedup(scale: int, runs: int) -> dict[str, float]:
     """Wall time of ``runs`` independent hybrid plans on 1 and on 2 threads, and in the same
     rounds the host control (``control_kernel``, 16 calls) on 1 and on 2 threads."""
@@ -293,10 +303,8 @@ def batch_speedup(scale: int, runs: int) -> dict[str, float]:
                 list(pool.map(one, range(4)))  # warm up
                 list(pool.map(lambda _: control_kernel(), range(4)))
             for _ in range(5):  # alternating, medians
-                for workers, pool in pools.items():
-                    t0 = time.perf_counter()
-                    list(pool.map(lambda _: control_kernel(), range(16)))
-                    control[workers].append(time.perf_counter() - t0)
+                for workers, seconds in control_round(pools).items():
+                    control[workers].append(seconds)
                 for workers, pool in pools.items():
                     t0 = time.perf_counter()
                     list(pool.map(one, range(runs)))

@@ -46,7 +46,7 @@ from typing import Any
 import hapf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_peers import control_kernel, problem, write_results
+from bench_peers import control_kernel, control_round, problem, write_results
 
 
 def speedup(fn: Callable[[], Any], runs: int, rounds: int = 9) -> dict[str, float]:
@@ -66,10 +66,8 @@ def speedup(fn: Callable[[], Any], runs: int, rounds: int = 9) -> dict[str, floa
             for pool in pools.values():
                 list(pool.map(lambda _: control_kernel(), range(4)))
             for _ in range(rounds):
-                for workers, pool in pools.items():
-                    t0 = time.perf_counter()
-                    list(pool.map(lambda _: control_kernel(), range(16)))
-                    times["control", workers].append(time.perf_counter() - t0)
+                for workers, seconds in control_round(pools).items():
+                    times["control", workers].append(seconds)
                 for name, threads in settings.items():
                     hapf.set_num_threads(threads)
                     for workers, pool in pools.items():
