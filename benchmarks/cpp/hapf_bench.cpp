@@ -13,6 +13,7 @@
 #include "hapf/dynamic_map.hpp"
 #include "hapf/fields.hpp"
 #include "hapf/hybrid.hpp"
+#include "hapf/navfn.hpp"
 #include "hapf/paper_maps.hpp"
 #include "hapf/replanner.hpp"
 
@@ -163,6 +164,23 @@ void BM_AStarOneShot(benchmark::State& state) {
   Index expansions = 0;
   for (auto _ : state) {
     const AStarResult r = plan_astar(p.occupancy, u, p.start, p.goal, params);
+    expansions += *r.expansions;
+    benchmark::DoNotOptimize(r.cost);
+  }
+  state.counters["expansions/s"] =
+      benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
+}
+
+// The navigation function on the Table 2 total field: the whole cost-to-goal field by
+// Dijkstra, then the optimal descent, without metrics.
+void BM_Navfn(benchmark::State& state) {
+  const Problem& p = paper_problem(static_cast<int>(state.range(0)));
+  const FieldArray u = potential_field(distance_transform(p.occupancy), p.goal, p.table2);
+  NavfnParams params;
+  params.compute_metrics = false;
+  Index expansions = 0;
+  for (auto _ : state) {
+    const NavfnResult r = plan_navfn(p.occupancy, u, p.start, p.goal, params);
     expansions += *r.expansions;
     benchmark::DoNotOptimize(r.cost);
   }
@@ -422,6 +440,7 @@ BENCHMARK(BM_AStar)
     ->ArgsProduct({{1, 2, 4, 8}, {0, 1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AStarOneShot)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Navfn)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HybridEndToEnd)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RandomMapQueries)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DynamicUpdate)->Arg(1)->Arg(8)->Unit(benchmark::kMillisecond);

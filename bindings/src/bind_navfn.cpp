@@ -43,14 +43,17 @@ void bind_navfn(py::module_& m) {
         const Cell g = to_cell(goal, "goal");
         const NavfnParams p = params ? *params : NavfnParams{};
         py::gil_scoped_release release;
-        return plan_navfn(occ.view(), pot.view(), s, g, p);
+        // The metrics on first read: a call that never reads them skips their distance
+        // transform (deferred_metrics.hpp); the values are the same.
+        return plan_navfn_metrics_on_read(occ.view(), pot.view(), s, g, p);
       },
       py::arg("occupancy"), py::arg("potential"), py::arg("start"), py::arg("goal"),
       py::arg("params") = py::none(),
       "The navigation-function planner: the cost-to-goal field from the goal by Dijkstra over the "
       "grid graph (any cost model; no local minimum but the goal), then its descent from the "
       "start: 'neighbour' (optimal, A*'s cost) or 'gradient' (NavFn's). The potential must be "
-      "finite and >= 0 on free cells. IndexError for a start or goal off the grid.");
+      "finite and >= 0 on free cells. Metrics are computed on first read of result.metrics. "
+      "IndexError for a start or goal off the grid.");
 }
 
 }  // namespace hapf::py_bind

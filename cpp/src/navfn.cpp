@@ -2,11 +2,15 @@
 
 #include "hapf/budget.hpp"
 #include "hapf/checked_potential.hpp"
+#include "hapf/compiler_hints.hpp"
 #include "hapf/distance_transform.hpp"
+#include "hapf/field_pool.hpp"
 #include "hapf/memory.hpp"
 #include "hapf/open_list.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -15,27 +19,44 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The bits of a g >= 0, as open_entry keeps f: equal bits are an equal value.
+std::uint64_t key_bits(double g) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &g, sizeof g);
+  return bits;
+}
+
 // Step 1: Dijkstra from the goal over predecessors. Returns the status of the field:
 // REACHED when it is complete, or the budget's status.
 template <CostModel Model>
 PlanStatus cost_to_goal(const GridGraph& graph, const double* pot, double lambda, Index goal_id,
                         const Budget& budget, double* g, std::int64_t& expansions) {
-  std::vector<std::uint8_t> done(static_cast<std::size_t>(graph.rows() * graph.cols()), 0);
   RadixHeap open;  // Dijkstra's popped keys never decrease
   open.reserve(1024);
   g[goal_id] = 0.0;
   open.push(open_entry(0.0, 0.0, static_cast<std::uint32_t>(goal_id)));
   const Index cols = graph.cols();
   while (!open.empty()) {
-    const Index v = open.pop().cell();
-    if (done[static_cast<std::size_t>(v)]) continue;  // a superseded entry
+    // Step 1a: pop the cell of least g; skip a superseded entry.
+    // Why no closed set: an entry's f is the g its push set, and a cell is pushed again
+    // only with a strictly lower g, so the one entry whose f is g[v] is the live one and
+    // pops first; every other entry of v has a higher f and pops after it, superseded.
+    // A settled cell is never relaxed again either: its g is at most the popped one, and
+    // an edge costs at least 0. So the order, the expansions and g are those of a search
+    // with a closed set, without its byte a cell to clear and read.
+    const OpenEntry entry = open.pop();
+    const Index v = entry.cell();
+    if (entry.f != key_bits(g[v])) continue;
     if (const auto spent = budget.exhausted(expansions)) return *spent;
-    done[static_cast<std::size_t>(v)] = 1;
     ++expansions;
+    // Step 1b: relax every predecessor u of v: g(u) = min(g(u), g(v) + c(u -> v)).
+    // A 32-bit division: the cell index fits (checked by plan_navfn).
+    const Index r = static_cast<std::uint32_t>(v) / static_cast<std::uint32_t>(cols);
+    const Index c = v - r * cols;
     const double g_v = g[v];
-    graph.for_each_predecessor(v, v / cols, v % cols, [&](int k, Index u, Index, Index) {
-      if (done[static_cast<std::size_t>(u)]) return;
-      const double through = g_v + edge_cost<Model>(kMoves[k].length, lambda, pot[u], pot[v]);
+    const double u_v = pot[v];
+    graph.for_each_predecessor(v, r, c, [&](int k, Index u, Index, Index) HAPF_ALWAYS_INLINE {
+      const double through = g_v + edge_cost<Model>(kMoves[k].length, lambda, pot[u], u_v);
       if (through < g[u]) {
         g[u] = through;
         open.push(open_entry(through, through, static_cast<std::uint32_t>(u)));
@@ -78,13 +99,20 @@ double interpolate(const FieldArray& g, double r, double c) {
 
 }  // namespace
 
+NavfnResult::~NavfnResult() {
+  recycle_field(cost_to_goal);  // a moved-from result holds an empty array, which the pool ignores
+}
+
 NavfnResult plan_navfn(OccupancyView occupancy, FieldView potential, const Cell& start,
                        const Cell& goal, const NavfnParams& params) {
   params.validate();
   require_non_empty(occupancy.rows(), occupancy.cols(), "occupancy");
   require_in_bounds(occupancy.rows(), occupancy.cols(), start, "start");
   require_in_bounds(occupancy.rows(), occupancy.cols(), goal, "goal");
-  require_memory(occupancy.rows(), occupancy.cols(), 8.0 + 1.0 + 8.0, "plan_navfn");
+  if (occupancy.rows() * occupancy.cols() > static_cast<Index>(std::numeric_limits<std::uint32_t>::max())) {
+    throw std::invalid_argument("occupancy has more than 2^32 - 1 cells");  // the open list's cell index
+  }
+  require_memory(occupancy.rows(), occupancy.cols(), 8.0 + 8.0, "plan_navfn");
   OccupancyArray occ_storage;
   FieldArray pot_storage;
   const OccupancyMap occ = packed_view(occupancy, occ_storage);
@@ -105,7 +133,10 @@ NavfnResult plan_navfn(OccupancyView occupancy, FieldView potential, const Cell&
   }
 
   // Step 1: the field.
-  result.cost_to_goal = FieldArray::Constant(occ.rows(), occ.cols(), kInf);
+  // From the field pool: a kept buffer is already mapped, where a fresh one faults in a
+  // page at a time (field_pool.hpp); every cell is written here.
+  result.cost_to_goal = pooled_field(occ.rows(), occ.cols());
+  result.cost_to_goal.setConstant(kInf);
   double* g = result.cost_to_goal.data();
   const double* pot = checked.view().data();
   const double lambda = params.potential_weight;
@@ -216,6 +247,17 @@ NavfnResult plan_navfn(OccupancyView occupancy, FieldView potential, const Cell&
   }
   if (params.compute_metrics) {
     result.metrics = path_metrics(result.path, distance_transform(occ), checked.view());
+  }
+  return result;
+}
+
+NavfnResult plan_navfn_metrics_on_read(OccupancyView occupancy, FieldView potential, const Cell& start,
+                                       const Cell& goal, const NavfnParams& params) {
+  NavfnParams search = params;
+  search.compute_metrics = false;
+  NavfnResult result = plan_navfn(occupancy, potential, start, goal, search);
+  if (params.compute_metrics && result.status == PlanStatus::REACHED) {
+    result.deferred_metrics = DeferredMetrics::of_path(result.path, occupancy, potential);
   }
   return result;
 }

@@ -2,6 +2,7 @@
 
 #include "hapf/astar.hpp"
 #include "hapf/distance_transform.hpp"
+#include "hapf/field_pool.hpp"
 #include "hapf/fields.hpp"
 #include "hapf/paper_maps.hpp"
 #include "hapf/path_metrics.hpp"
@@ -9,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <vector>
 
 namespace hapf {
 namespace {
@@ -140,6 +143,119 @@ TEST(Navfn, Statuses) {
   bad(0, 0) = -1.0;
   EXPECT_THROW(plan_navfn(occ, bad, {0, 0}, {2, 2}), std::invalid_argument);
   EXPECT_THROW(plan_navfn(occ, u, {3, 0}, {2, 2}), std::out_of_range);
+}
+
+// Every field of two metrics, compared exactly.
+void expect_same_metrics(const PathMetrics& a, const PathMetrics& b, int trial) {
+  EXPECT_EQ(a.length, b.length) << trial;
+  EXPECT_EQ(a.min_clearance, b.min_clearance) << trial;
+  EXPECT_EQ(a.mean_clearance, b.mean_clearance) << trial;
+  EXPECT_EQ(a.smoothness, b.smoothness) << trial;
+  EXPECT_EQ(a.potential_cost, b.potential_cost) << trial;
+  EXPECT_EQ(a.collision_free, b.collision_free) << trial;
+}
+
+TEST(Navfn, MetricsOnReadAreTheEagerMetrics) {
+  std::mt19937 rng(21);
+  int reached = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const RandomMap m = random_map(rng, 25, 33, 0.25);
+    NavfnParams p;
+    p.descent = trial % 2 ? NavfnDescent::GRADIENT : NavfnDescent::NEIGHBOUR;
+    const NavfnResult eager = plan_navfn(m.occ, m.u, {0, 0}, {24, 32}, p);
+    const NavfnResult lazy = plan_navfn_metrics_on_read(m.occ, m.u, {0, 0}, {24, 32}, p);
+    ASSERT_EQ(lazy.status, eager.status) << trial;
+    EXPECT_EQ(lazy.cost, eager.cost) << trial;
+    EXPECT_TRUE(lazy.path.isApprox(eager.path, 0.0)) << trial;
+    EXPECT_EQ(eager.deferred_metrics, nullptr);
+    if (eager.status != PlanStatus::REACHED) {
+      EXPECT_EQ(lazy.deferred_metrics, nullptr) << trial;
+      continue;
+    }
+    ++reached;
+    ASSERT_NE(lazy.deferred_metrics, nullptr) << trial;
+    expect_same_metrics(lazy.path_metrics(), eager.metrics, trial);
+    p.compute_metrics = false;
+    EXPECT_EQ(plan_navfn_metrics_on_read(m.occ, m.u, {0, 0}, {24, 32}, p).deferred_metrics, nullptr);
+  }
+  EXPECT_GT(reached, 10);
+}
+
+TEST(Navfn, ResultsRecycleTheirFieldAndAKeptBufferIsWrittenEverywhere) {
+  // 400 x 400 cells: a field of 1.2 MiB, large enough for the pool to keep.
+  std::mt19937 rng(3);
+  const RandomMap m = random_map(rng, 400, 400, 0.2);
+  NavfnParams p;
+  p.compute_metrics = false;
+  clear_field_pool();
+  FieldArray expected;
+  {
+    const NavfnResult r = plan_navfn(m.occ, m.u, {0, 0}, {399, 399}, p);
+    ASSERT_EQ(r.status, PlanStatus::REACHED);
+    EXPECT_EQ(field_pool_bytes(), 0u);
+    expected = r.cost_to_goal;
+  }
+  EXPECT_EQ(field_pool_bytes(), sizeof(double) * 400 * 400);  // the result handed its field back
+  // A kept buffer full of NaN: every cell must be written (inf where unreachable).
+  clear_field_pool();
+  FieldArray dirty = pooled_field(400, 400);
+  dirty.setConstant(std::numeric_limits<double>::quiet_NaN());
+  recycle_field(dirty);
+  const NavfnResult r = plan_navfn(m.occ, m.u, {0, 0}, {399, 399}, p);
+  EXPECT_EQ(field_pool_bytes(), 0u);  // it took the kept buffer
+  std::int64_t unreachable = 0;
+  for (Index i = 0; i < expected.size(); ++i) {
+    ASSERT_EQ(r.cost_to_goal.data()[i], expected.data()[i]) << "cell " << i;
+    unreachable += std::isinf(expected.data()[i]);
+  }
+  EXPECT_GT(unreachable, 0);  // obstacles and walled-in cells: the inf fill was checked
+  clear_field_pool();
+}
+
+TEST(Navfn, PartialFieldsUnderABudgetAreThoseOfASearchWithAClosedSet) {
+  // The oracle: Dijkstra with a closed set and a scan for the least (g, cell), from scratch.
+  std::mt19937 rng(17);
+  int limited = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const RandomMap m = random_map(rng, 14, 17, 0.2);
+    const Index n = m.occ.size(), cols = m.occ.cols();
+    const GridGraph graph(OccupancyMap(m.occ.data(), m.occ.rows(), cols), 8, false);
+    const Index goal = n - 1;
+    std::vector<double> g(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+    std::vector<bool> closed(static_cast<std::size_t>(n), false);
+    g[static_cast<std::size_t>(goal)] = 0.0;
+    const std::int64_t budget = 5 + 11 * trial;
+    const auto next_open = [&] {  // the open cell of least g (the first of equals), or -1
+      Index v = -1;
+      for (Index i = 0; i < n; ++i) {
+        const auto si = static_cast<std::size_t>(i);
+        if (!closed[si] && std::isfinite(g[si]) && (v < 0 || g[si] < g[static_cast<std::size_t>(v)])) v = i;
+      }
+      return v;
+    };
+    std::int64_t settled = 0;
+    for (; settled < budget; ++settled) {
+      const Index v = next_open();
+      if (v < 0) break;
+      closed[static_cast<std::size_t>(v)] = true;
+      graph.for_each_predecessor(v, v / cols, v % cols, [&](int k, Index u, Index, Index) {
+        const double through = g[static_cast<std::size_t>(v)] +
+                               edge_cost<CostModel::LENGTH_WEIGHTED>(kMoves[k].length, 1.0, m.u.data()[u], m.u.data()[v]);
+        if (!closed[static_cast<std::size_t>(u)] && through < g[static_cast<std::size_t>(u)]) {
+          g[static_cast<std::size_t>(u)] = through;
+        }
+      });
+    }
+    NavfnParams p;
+    p.max_expansions = budget;
+    const NavfnResult r = plan_navfn(m.occ, m.u, {0, 0}, {m.occ.rows() - 1, cols - 1}, p);
+    const bool cut = next_open() >= 0;  // cells were left when the budget ran out
+    limited += cut;
+    EXPECT_EQ(r.status == PlanStatus::EXPANSION_LIMIT, cut) << trial;
+    EXPECT_EQ(*r.expansions, settled) << trial;
+    for (Index i = 0; i < n; ++i) EXPECT_EQ(r.cost_to_goal.data()[i], g[static_cast<std::size_t>(i)]) << trial << " cell " << i;
+  }
+  EXPECT_GE(limited, 8);  // most trials stopped part way
 }
 
 }  // namespace

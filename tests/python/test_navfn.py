@@ -61,3 +61,25 @@ def test_bad_input_is_named():
         hapf.NavfnParams(descent="downhill")
     with pytest.raises(IndexError, match="goal"):
         hapf.plan_navfn(occ, np.zeros((4, 4)), (0, 0), (4, 3))
+
+
+@pytest.mark.parametrize("descent", ["neighbour", "gradient"])
+def test_metrics_are_read_lazily_and_equal_a_recompute(descent):
+    m = hapf.paper_map(2)
+    occ = np.ascontiguousarray(m.occupancy)
+    d = hapf.distance_transform(occ)
+    u = finite(hapf.compute_fields(occ, m.goal).repulsive)
+    mine_occ, mine_u = occ.copy(), u.copy()
+    r = hapf.plan_navfn(mine_occ, mine_u, m.start, m.goal, hapf.NavfnParams(descent=descent))
+    assert r.status == hapf.PlanStatus.REACHED
+    mine_occ[:] = True  # the metrics are of the map and field as they were at the call
+    mine_u[:] = 7.0
+    want = hapf.path_metrics(np.asarray(r.path), d, u)
+    got = r.metrics
+    for name in ("length", "min_clearance", "mean_clearance", "smoothness", "potential_cost",
+                 "collision_free"):
+        assert getattr(got, name) == getattr(want, name), name
+    assert want.potential_cost > 0 and want.min_clearance >= 1
+    off = hapf.plan_navfn(occ, u, m.start, m.goal,
+                          hapf.NavfnParams(descent=descent, compute_metrics=False))
+    assert off.metrics.length == 0.0 and off.cost == r.cost

@@ -68,6 +68,14 @@ struct NavfnParams {
 
 /// The outcome of one navfn plan: the core (field expansions and descent steps counted), the cost and the field.
 struct NavfnResult : PlanResult<PathArray> {
+  /// Copyable and movable like any value; only the destructor is user-declared.
+  NavfnResult() = default;
+  NavfnResult(const NavfnResult&) = default;
+  NavfnResult(NavfnResult&&) = default;
+  NavfnResult& operator=(const NavfnResult&) = default;
+  NavfnResult& operator=(NavfnResult&&) = default;
+  /// Hands the field's buffer to the field pool (field_pool.hpp) for the next call.
+  ~NavfnResult();
   double cost = 0.0;       ///< g(start): the optimal cost to the goal; +inf unless REACHED.
   double length = 0.0;     ///< Geometric length of the path in cells; +inf unless REACHED.
   FieldArray cost_to_goal; ///< g over the grid, +inf where the goal cannot be reached (for plots).
@@ -76,5 +84,9 @@ struct NavfnResult : PlanResult<PathArray> {
 /// The cost-to-goal field of `potential` for `goal`, then its descent from `start`; throws on bad input.
 NavfnResult plan_navfn(OccupancyView occupancy, FieldView potential, const Cell& start,
                        const Cell& goal, const NavfnParams& params = {});
+
+/// plan_navfn with the metrics, when asked for, computed on their first read (deferred_metrics.hpp): the same values, no distance transform for a caller that never reads them.
+NavfnResult plan_navfn_metrics_on_read(OccupancyView occupancy, FieldView potential, const Cell& start,
+                                       const Cell& goal, const NavfnParams& params = {});
 
 }  // namespace hapf
