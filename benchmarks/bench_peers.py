@@ -148,7 +148,8 @@ def bench_scale(scale: int, repeats: int) -> list[dict[str, Any]]:
     u_np = numpy_potential(d, goal, fp)
     free = ~occ
     scale_ = np.maximum(np.abs(u[free]), 1.0)
-    agree = f"max relative difference on free cells {np.max(np.abs(u - u_np)[free] / scale_):.1e}"
+    gap = np.abs(u[free] - u_np[free]) / scale_  # obstacles' inf - inf left out
+    agree = f"max relative difference on free cells {gap.max():.1e}"
     record("field assembly", alternate({
         "hapf": lambda: hapf.potential_field(d, goal, fp),
         "numpy": lambda: numpy_potential(d, goal, fp),
@@ -223,6 +224,32 @@ def bench_scale(scale: int, repeats: int) -> list[dict[str, Any]]:
         record("A* one-shot, defaults", medians, "hapf plan_astar (defaults)",
                f"hapf cost {one.cost:.6g}, {one.expansions} expansions; metrics computed on "
                f"first read (min clearance {one.metrics.min_clearance:.3g})")
+
+    # The navigation function: the whole cost-to-goal field, then the path down it, as a
+    # plain call. skimage's MCP_Geometric with no end cell is the same field under the
+    # trapezoid objective (hapf's with corner cutting); its traceback is the path.
+    if scale in (1, 2):
+        nav_params = hapf.NavfnParams(cost_model="trapezoid", corner_cutting=True)
+
+        def run_mcp_field() -> Any:
+            mcp = MCP_Geometric(mcp_costs, fully_connected=True)
+            cumulative, _ = mcp.find_costs([goal])
+            return cumulative, mcp.traceback(start)
+
+        nav = hapf.plan_navfn(occ, u, start, goal, nav_params)
+        field, _ = run_mcp_field()
+        reach = np.isfinite(nav.cost_to_goal)
+        same_reach = bool((reach == np.isfinite(field)).all())
+        rel = np.abs(nav.cost_to_goal[reach] - field[reach]) / np.maximum(field[reach], 1.0)
+        medians = alternate({
+            "hapf plan_navfn (defaults, trapezoid)": lambda: hapf.plan_navfn(
+                occ, u, start, goal, nav_params),
+            "MCP_Geometric, whole field": run_mcp_field,
+        }, repeats)
+        record("navigation function", medians, "hapf plan_navfn (defaults, trapezoid)",
+               f"g(start) {nav.cost:.8g} against {field[start]:.8g}; the same reachable cells: "
+               f"{same_reach}; max relative difference of the fields {rel.max():.1e}; "
+               f"{nav.expansions} expansions")
 
     # Hybrid end to end.
     medians = alternate({"hapf": lambda: hapf.plan_hybrid(occ, start, goal, fp)}, repeats)
