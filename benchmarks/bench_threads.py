@@ -9,7 +9,10 @@ speed-up is the 1-thread time over the 2-thread time, round by round, and its me
 2.0 would be perfect scaling. Why paired: on this project's 2-core host the second
 core's speed moved from minute to minute (two processes of the same transform ran at
 the same speed, then one at half of it, in consecutive runs), and a ratio of two
-medians taken at different moments mixed those states.
+medians taken at different moments mixed those states. Why every round visits the six
+calls in turn: the host's cores slow down for seconds at a time (bench_host.py), and with
+each call's rounds run back to back one slow stretch fell on one call; visited in turn,
+every call's rounds spread over the whole run and meet the same host.
 hapf's own thread pool is left at its default (one thread per core): that is issue 15's
 figure.
 
@@ -49,33 +52,49 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_peers import control_kernel, control_round, problem, write_results
 
 
-def speedup(fn: Callable[[], Any], runs: int, rounds: int = 9) -> dict[str, float]:
-    """Median wall times of ``runs`` calls on 1 and on 2 threads, with hapf's pool at its
-    default and with it off (``set_num_threads(1)``), the four interleaved round by round,
-    and in the same rounds the host control (``control_kernel``) on 1 and on 2 threads."""
+def batch(pool: ThreadPoolExecutor, fn: Callable[[], Any], calls: int) -> None:
+    """``calls`` calls of ``fn`` on ``pool``, waited for."""
+    list(pool.map(lambda _: fn(), range(calls)))
+
+
+def speedups(cells: dict[str, tuple[Callable[[], Any], int]],
+             rounds: int = 9) -> dict[str, dict[str, float]]:
+    """For each cell (a call and its batch size): median wall times of its batch on 1 and on
+    2 threads, with hapf's pool at its default and with it off (``set_num_threads(1)``),
+    and the host control (``control_kernel``) on 1 and on 2 threads. Every round visits
+    the cells in turn, and each cell's measurements within a round are interleaved."""
     settings = {"default": 0, "serial": 1}
-    times: dict[tuple[str, int], list[float]] = {
-        (name, workers): [] for name in (*settings, "control") for workers in (1, 2)}
+    times: dict[str, dict[tuple[str, int], list[float]]] = {
+        cell: {(name, workers): [] for name in (*settings, "control") for workers in (1, 2)}
+        for cell in cells}
     with ThreadPoolExecutor(1) as one, ThreadPoolExecutor(2) as two:
         pools = {1: one, 2: two}
         try:
-            for threads in settings.values():
-                hapf.set_num_threads(threads)
-                for pool in pools.values():
-                    list(pool.map(lambda _: fn(), range(4)))  # warm up
+            for fn, _ in cells.values():
+                for threads in settings.values():
+                    hapf.set_num_threads(threads)
+                    for pool in pools.values():
+                        batch(pool, fn, 4)  # warm up
             for pool in pools.values():
                 list(pool.map(lambda _: control_kernel(), range(4)))
             for _ in range(rounds):
-                for workers, seconds in control_round(pools).items():
-                    times["control", workers].append(seconds)
-                for name, threads in settings.items():
-                    hapf.set_num_threads(threads)
-                    for workers, pool in pools.items():
-                        t0 = time.perf_counter()
-                        list(pool.map(lambda _: fn(), range(runs)))
-                        times[name, workers].append(time.perf_counter() - t0)
+                for cell, (fn, runs) in cells.items():
+                    t = times[cell]
+                    for workers, seconds in control_round(pools).items():
+                        t["control", workers].append(seconds)
+                    for name, threads in settings.items():
+                        hapf.set_num_threads(threads)
+                        for workers, pool in pools.items():
+                            t0 = time.perf_counter()
+                            batch(pool, fn, runs)
+                            t[name, workers].append(time.perf_counter() - t0)
         finally:
             hapf.set_num_threads(0)
+    return {cell: summary(t) for cell, t in times.items()}
+
+
+def summary(times: dict[tuple[str, int], list[float]]) -> dict[str, float]:
+    """One cell's medians and paired ratios."""
     m = {key: statistics.median(ts) for key, ts in times.items()}
 
     def paired(a: tuple[str, int], b: tuple[str, int]) -> float:
@@ -104,20 +123,21 @@ def calls(scale: int) -> dict[str, tuple[Callable[[], Any], int]]:
 
 
 def main() -> int:
-    rows = []
-    for scale in (1, 2):
-        for name, (fn, runs) in calls(scale).items():
-            rows.append({"scale": scale, "call": name, "runs": runs, **speedup(fn, runs)})
+    cells = {(scale, name): cell for scale in (1, 2) for name, cell in calls(scale).items()}
+    results = speedups(cells)
+    rows = [{"scale": scale, "call": name, "runs": cells[scale, name][1], **r}
+            for (scale, name), r in results.items()]
     lines = ["# Two Python threads against one", "",
-             "9 alternating rounds (benchmarks/bench_threads.py): times are medians, ratios",
-             "medians of the rounds' ratios. Issue 15's figure is",
-             "the speed-up with default settings; the serial columns are the same calls with",
-             "`set_num_threads(1)`, in the same rounds. p is a lone caller's gain from the pool,",
-             "2 / p the most two serial callers can gain over it, and the last column two",
-             "callers' time with the pool at its default over their time with it off.",
-             "The host control is a numpy kernel with the GIL released and nothing shared",
-             "(np.sin in each core's L2 cache), on the same pools in the same rounds: what",
-             "this host gave two busy threads in those minutes.",
+             "9 alternating rounds (benchmarks/bench_threads.py), each visiting the six calls",
+             "in turn: times are medians, ratios medians of the rounds' ratios. Issue 15's",
+             "figure is the speed-up with default settings; the serial columns are the same",
+             "calls with `set_num_threads(1)`, in the same rounds. p is a lone caller's gain",
+             "from the pool, 2 / p the most two serial callers can gain over it, and the last",
+             "column but one two callers' time with the pool at its default over their time",
+             "with it off. The host control is a numpy kernel with the GIL released and",
+             "nothing shared (np.sin in each core's L2 cache), on the same pools in the same",
+             "rounds: what this host gave two busy threads in those minutes (bench_host.py",
+             "follows each core's speed on its own).",
              "",
              "| call | scale | calls | 1 thread (s) | 2 threads (s) | speed-up "
              "| serial speed-up | p | 2 / p | 2 threads, default / serial | host control |",
