@@ -3,7 +3,7 @@
     make bench            (or: .venv/bin/python benchmarks/bench_host.py [--seconds 40])
 
 For about 40 s, cycles of 0.25 s windows: with the arithmetic kernel, core 0 alone, core 1
-alone, both, and two threads that the kernel places itself (as bench_threads.py's are);
+alone, both, and two threads that the OS scheduler places (as bench_threads.py's are);
 then with the memory kernel, core 0 alone, core 1 alone and both. Each thread but the
 unpinned two is pinned to its core (os.sched_setaffinity) and runs its kernel as often as
 it can, on arrays of its own, the GIL released inside. No hapf code runs.
@@ -65,7 +65,7 @@ KERNELS: dict[str, Callable[[], None]] = {"arithmetic": control_kernel, "memory"
 
 def _count(kernel: Callable[[], None], core: int | None, seconds: float, out: list[int],
            slot: int, go: threading.Barrier) -> None:
-    """Pins the calling thread to ``core`` (None: leaves it to the kernel), then counts
+    """Pins the calling thread to ``core`` (None: leaves it to the OS scheduler), then counts
     calls of ``kernel`` for ``seconds``."""
     if core is not None:
         os.sched_setaffinity(0, {core})  # 0: the calling thread (Linux)
@@ -194,7 +194,7 @@ def markdown(s: dict[str, Any]) -> str:
         "# The host's two cores", "",
         f"{s['cycles']} cycles of 0.25 s windows (benchmarks/bench_host.py). Per kernel: "
         "core 0 alone, core 1 alone, both at once; for the arithmetic kernel also two "
-        "threads the kernel places itself. Each thread runs its kernel on arrays of its own, "
+        "threads the OS scheduler places. Each thread runs its kernel on arrays of its own, "
         "the GIL released (arithmetic: np.sin over 128 KiB, in L2; memory: np.add over "
         "2 MiB, past L2); no hapf code. Speeds are over the kernel's best single-core "
         f"window; a window at {pct(FULL_SPEED)} or more is at full speed. The gain is two "
