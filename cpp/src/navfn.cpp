@@ -8,6 +8,7 @@
 #include "hapf/memory.hpp"
 #include "hapf/open_list.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -26,12 +27,11 @@ std::uint64_t key_bits(double g) {
   return bits;
 }
 
-// Step 1: Dijkstra from the goal over predecessors. Returns the status of the field:
+// Step 1: Dijkstra from the goal over predecessors, on `open`. Returns the status of the field:
 // REACHED when it is complete, or the budget's status.
-template <CostModel Model>
-PlanStatus cost_to_goal(const GridGraph& graph, const double* pot, double lambda, Index goal_id,
-                        const Budget& budget, double* g, std::int64_t& expansions) {
-  RadixHeap open;  // Dijkstra's popped keys never decrease
+template <CostModel Model, typename OpenList>
+PlanStatus dijkstra(const GridGraph& graph, const double* pot, double lambda, Index goal_id,
+                    const Budget& budget, double* g, std::int64_t& expansions, OpenList& open) {
   open.reserve(1024);
   g[goal_id] = 0.0;
   open.push(open_entry(0.0, 0.0, static_cast<std::uint32_t>(goal_id)));
@@ -64,6 +64,33 @@ PlanStatus cost_to_goal(const GridGraph& graph, const double* pot, double lambda
     });
   }
   return PlanStatus::REACHED;
+}
+
+// The most buckets of a UnitBucketRing (1.5 MiB of empty vectors); a larger edge cost
+// takes the radix heap.
+constexpr double kMaxRingBuckets = 65536.0;
+
+// Step 1 with the open list that suits the field: Dijkstra's popped keys never decrease,
+// and every edge costs at least its length (>= 1) and at most the cost of a diagonal step
+// between two cells of the largest potential, so a ring of unit buckets holds the open
+// cells whenever it has more buckets than that cost plus one (open_list.hpp).
+template <CostModel Model>
+PlanStatus cost_to_goal(const GridGraph& graph, const OccupancyMap& occ, const double* pot,
+                        double lambda, Index goal_id, const Budget& budget, double* g,
+                        std::int64_t& expansions) {
+  double u_max = 0.0;
+  for (Index i = 0; i < occ.size(); ++i) {
+    if (occ.data()[i] == 0) u_max = std::max(u_max, pot[i]);
+  }
+  const double max_edge = edge_cost<Model>(kSqrt2, lambda, u_max, u_max);
+  if (max_edge + 2.0 <= kMaxRingBuckets) {
+    std::size_t buckets = 2;
+    while (static_cast<double>(buckets) < max_edge + 2.0) buckets *= 2;
+    UnitBucketRing open(buckets);
+    return dijkstra<Model>(graph, pot, lambda, goal_id, budget, g, expansions, open);
+  }
+  RadixHeap open;
+  return dijkstra<Model>(graph, pot, lambda, goal_id, budget, g, expansions, open);
 }
 
 // The lowest neighbour by step cost plus field (NEIGHBOUR) or by field alone (NavFn's
@@ -144,7 +171,7 @@ NavfnResult plan_navfn(OccupancyView occupancy, FieldView potential, const Cell&
   std::int64_t expansions = 0;
   const PlanStatus field = with_cost_model(params.cost_model, [&](auto tag) {
     constexpr CostModel kModel = decltype(tag)::value;
-    return cost_to_goal<kModel>(graph, pot, lambda, graph.id(goal), budget, g, expansions);
+    return cost_to_goal<kModel>(graph, occ, pot, lambda, graph.id(goal), budget, g, expansions);
   });
   result.expansions = expansions;
   if (field != PlanStatus::REACHED) {

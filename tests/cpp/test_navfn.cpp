@@ -213,11 +213,17 @@ TEST(Navfn, ResultsRecycleTheirFieldAndAKeptBufferIsWrittenEverywhere) {
 }
 
 TEST(Navfn, PartialFieldsUnderABudgetAreThoseOfASearchWithAClosedSet) {
-  // The oracle: Dijkstra with a closed set and a scan for the least (g, cell), from scratch.
+  // The oracle: Dijkstra with a closed set and a scan for the least (g, cell), from scratch,
+  // for both open lists of the field (unit buckets, and the radix heap for large edges).
   std::mt19937 rng(17);
   int limited = 0;
   for (int trial = 0; trial < 12; ++trial) {
-    const RandomMap m = random_map(rng, 14, 17, 0.2);
+    RandomMap m = random_map(rng, 14, 17, 0.2);
+    // Odd trials: a few cells of potential 1e5, so that an edge can cost more than the
+    // largest ring of unit buckets holds, and the field takes the radix heap.
+    if (trial % 2 == 1) {
+      for (Index i = 7; i < m.u.size(); i += 31) m.u.data()[i] = 1e5;
+    }
     const Index n = m.occ.size(), cols = m.occ.cols();
     const GridGraph graph(OccupancyMap(m.occ.data(), m.occ.rows(), cols), 8, false);
     const Index goal = n - 1;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -83,6 +84,71 @@ TEST(OpenList, FourAryHeapPopsInOrder) {
 
 TEST(OpenList, RadixHeapPopsInOrderWhenMonotone) {
   for (std::uint32_t seed : {1u, 2u, 3u}) check_against_oracle<RadixHeap>(true, seed);
+}
+
+// Dijkstra's use: every push at least 1 above the f last popped and at most `reach` above
+// it, interleaved with pops, against the oracle; f on a grid of quarters, so that equal f
+// and equal g are frequent, and whole units too (an f on a bucket's edge).
+void check_ring_against_oracle(std::size_t buckets, double reach, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> quarters(4, static_cast<int>(4 * reach));
+  std::uniform_int_distribution<std::uint32_t> cell(0, 50);
+  std::bernoulli_distribution pop_now(0.3);
+  UnitBucketRing ring(buckets);
+  std::multiset<Key, OracleOrder> oracle;
+  double last = 0.0;
+  const OpenEntry first = open_entry(0.0, 0.0, 0);
+  ring.push(first);
+  oracle.insert(key_of(first));
+  for (int step = 0; step < 20000; ++step) {
+    if (!oracle.empty() && (pop_now(rng) || oracle.size() > 400)) {
+      const OpenEntry e = ring.pop();
+      ASSERT_EQ(key_of(e), *oracle.begin()) << "step " << step;
+      oracle.erase(oracle.begin());
+      last = std::get<0>(key_of(e));
+      // A popped entry's successors, as Dijkstra relaxes them.
+      for (int k = 0; k < 3; ++k) {
+        const double f = last + 0.25 * quarters(rng);
+        const OpenEntry next = open_entry(f, f, cell(rng));
+        ring.push(next);
+        oracle.insert(key_of(next));
+      }
+    }
+    ASSERT_EQ(ring.size(), oracle.size());
+    if (oracle.empty()) break;
+  }
+  while (!oracle.empty()) {
+    ASSERT_EQ(key_of(ring.pop()), *oracle.begin());
+    oracle.erase(oracle.begin());
+  }
+  EXPECT_TRUE(ring.empty());
+}
+
+TEST(OpenList, UnitBucketRingPopsInOrderWhenEveryStepCostsAtLeastOne) {
+  check_ring_against_oracle(4, 2.0, 1);     // reach + 2 = buckets: the tightest ring
+  check_ring_against_oracle(16, 9.75, 2);
+  check_ring_against_oracle(1024, 700.0, 3);
+}
+
+TEST(OpenList, UnitBucketRingRefusesWhatWouldPopOutOfOrder) {
+  EXPECT_THROW(UnitBucketRing(0), std::invalid_argument);
+  EXPECT_THROW(UnitBucketRing(1), std::invalid_argument);
+  EXPECT_THROW(UnitBucketRing(12), std::invalid_argument);
+  UnitBucketRing ring(8);
+  ring.push(open_entry(7.9, 0.0, 1));  // units 0 to 7 before the first pop
+  EXPECT_THROW(ring.push(open_entry(8.0, 0.0, 2)), std::logic_error);  // would share unit 0's bucket
+  EXPECT_THROW(ring.push(open_entry(-1.0, 0.0, 2)), std::logic_error);
+  EXPECT_THROW(ring.push(open_entry(NAN, 0.0, 2)), std::logic_error);
+  EXPECT_THROW(ring.push(open_entry(1e300, 0.0, 2)), std::logic_error);
+  EXPECT_EQ(ring.size(), 1u);  // nothing half-applied
+  EXPECT_EQ(ring.pop().cell(), 1u);  // bucket 7 taken: units 8 to 15 now
+  EXPECT_THROW(ring.push(open_entry(7.95, 0.0, 3)), std::logic_error);  // in the bucket being popped
+  ring.push(open_entry(8.0, 0.0, 4));
+  ring.push(open_entry(15.5, 0.0, 5));
+  EXPECT_THROW(ring.push(open_entry(16.0, 0.0, 6)), std::logic_error);
+  EXPECT_EQ(ring.pop().cell(), 4u);
+  EXPECT_EQ(ring.pop().cell(), 5u);
+  EXPECT_TRUE(ring.empty());
 }
 
 // The equal-f bucket alone: keys pushed in any order, and batches appended then sorted,

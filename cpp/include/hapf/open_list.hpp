@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 namespace hapf {
@@ -324,6 +325,70 @@ class RadixHeap {
   TieStack equal_;
   RadixBuckets<OpenEntry, KeyOfF> buckets_;
   std::uint64_t last_ = 0;
+  std::size_t size_ = 0;
+};
+
+/// Dijkstra's open list when every edge costs at least 1: a ring of buckets one unit of f wide, the bucket being popped sorted once; it pops in FourAryHeap's order.
+/// Why exact: an entry pushed while the bucket of floor(f) = b is being popped comes from an
+/// entry of f >= b over an edge of cost >= 1, so its f is at least b + 1: that bucket is
+/// complete when it is sorted, and every later one lies after it. Why a ring: every open
+/// entry lies within the largest edge cost of the last popped f, so a ring of more buckets
+/// than that cost plus one never holds two values of floor(f) in one bucket. Why faster than
+/// RadixHeap there: the f of a Dijkstra's entries are all different, so the radix heap
+/// empties a bucket at every pop and moves entries down several times each; here an entry
+/// is written once and sorted once among those of its unit. BM_Navfn (map 1, 6 rounds of
+/// best of 5, the binaries alternating): 0.73x the radix heap's time at x1, 0.90x at x4.
+class UnitBucketRing {
+ public:
+  /// A ring of `buckets` buckets: a power of two, at least 2 and above the largest edge cost plus one; throws std::invalid_argument otherwise.
+  explicit UnitBucketRing(std::size_t buckets) : ring_(buckets), mask_(buckets - 1) {
+    if (buckets < 2 || (buckets & (buckets - 1)) != 0) {
+      throw std::invalid_argument("UnitBucketRing: buckets must be a power of two >= 2");
+    }
+  }
+  /// True if no entry is held.
+  bool empty() const { return size_ == 0; }
+  /// Entries held.
+  std::size_t size() const { return size_; }
+  /// Reserves room for n entries of one unit of f.
+  void reserve(std::size_t n) { current_.reserve(n); }
+
+  /// Adds an entry whose floor(f) lies from the unit after the bucket last taken (0 before the first pop) to buckets - 1 beyond it; throws std::logic_error otherwise.
+  HAPF_ALWAYS_INLINE void push(OpenEntry e) {
+    double f = 0.0;
+    std::memcpy(&f, &e.f, sizeof f);
+    // Why checked: an entry outside the ring would pop in the wrong order, silently; the
+    // test is three compares a push, never true in a search with edges >= 1. The range
+    // test comes first, so that the conversion to an integer is defined.
+    if (!(f >= 0.0 && f < 0x1p63) || static_cast<std::uint64_t>(f) - next_ > mask_) {
+      throw std::logic_error("UnitBucketRing: f outside the ring");
+    }
+    ring_[static_cast<std::uint64_t>(f) & mask_].push_back(e);
+    ++size_;
+  }
+
+  /// Removes and returns the first entry; the ring must not be empty.
+  OpenEntry pop() {
+    if (pos_ == current_.size()) {
+      // The next bucket that holds entries becomes the current one, sorted; its storage
+      // and the old current one's trade places, so both keep their capacity.
+      current_.clear();
+      pos_ = 0;
+      while (ring_[next_ & mask_].empty()) ++next_;
+      std::swap(current_, ring_[next_ & mask_]);
+      ++next_;
+      std::sort(current_.begin(), current_.end(), OpenOrder{});
+    }
+    --size_;
+    return current_[pos_++];
+  }
+
+ private:
+  std::vector<std::vector<OpenEntry>> ring_;
+  std::uint64_t mask_;
+  std::vector<OpenEntry> current_;  // the bucket being popped, sorted
+  std::size_t pos_ = 0;             // its next entry
+  std::uint64_t next_ = 0;          // the unit of f of the next bucket to take
   std::size_t size_ = 0;
 };
 
