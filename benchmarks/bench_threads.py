@@ -81,10 +81,10 @@ def speedups(cells: dict[str, tuple[Callable[[], Any], int]],
                 for cell, (fn, runs) in cells.items():
                     t = times[cell]
                     # Why a whole batch on each pool first, untimed: the calls before were
-                    # another call's, and each pool's threads had given the memory of this
-                    # call's results back to the system. Without it the first timed batch
-                    # of every call, the default one-thread one, took 70 to 336 page
-                    # faults a call, and the others none; in runs 16 and 17 that made the
+                    # another call's, and the memory for this call's results was faulted
+                    # in again after them. Without it the first timed batch of every
+                    # call, the default one-thread one, took 70 to 336 page faults a
+                    # call, and the others 0 to 8; in runs 16 and 17 that made the
                     # transform's one-thread batches 1.12x to 1.19x slower with the pool
                     # at its default than with it off (p 0.84 to 0.90), though both run
                     # the same serial transform, and its speed-up read 2.0x to 2.2x.
