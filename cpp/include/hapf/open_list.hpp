@@ -341,11 +341,7 @@ class RadixHeap {
 class UnitBucketRing {
  public:
   /// A ring of `buckets` buckets: a power of two, at least 2 and above the largest edge cost plus one; throws std::invalid_argument otherwise.
-  explicit UnitBucketRing(std::size_t buckets) : ring_(buckets), mask_(buckets - 1) {
-    if (buckets < 2 || (buckets & (buckets - 1)) != 0) {
-      throw std::invalid_argument("UnitBucketRing: buckets must be a power of two >= 2");
-    }
-  }
+  explicit UnitBucketRing(std::size_t buckets) : ring_(checked(buckets)), mask_(buckets - 1) {}
   /// True if no entry is held.
   bool empty() const { return size_ == 0; }
   /// Entries held.
@@ -384,6 +380,14 @@ class UnitBucketRing {
   }
 
  private:
+  // `buckets` when it is a power of two >= 2, checked before the ring is allocated.
+  static std::size_t checked(std::size_t buckets) {
+    if (buckets < 2 || (buckets & (buckets - 1)) != 0) {
+      throw std::invalid_argument("UnitBucketRing: buckets must be a power of two >= 2");
+    }
+    return buckets;
+  }
+
   std::vector<std::vector<OpenEntry>> ring_;
   std::uint64_t mask_;
   std::vector<OpenEntry> current_;  // the bucket being popped, sorted
