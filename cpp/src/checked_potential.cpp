@@ -1,5 +1,6 @@
 #include "hapf/checked_potential.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -19,12 +20,18 @@ CheckedPotential CheckedPotential::check(OccupancyMap occupancy, FieldMap potent
   }
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // A branch-free pass over the rows, then a search for the culprit only if one failed.
+  // The same pass takes the largest free value (the bound a Dijkstra's open list needs,
+  // navfn.cpp), so that no caller reads the field again for it.
   const auto bad = [&](Index r) {
     return ((occupancy.row(r) == 0) && !((potential.row(r) >= 0.0) && (potential.row(r) < kInf)))
         .any();
   };
+  double largest = 0.0;
   for (Index r = 0; r < rows; ++r) {
-    if (!bad(r)) continue;
+    if (!bad(r)) {
+      largest = std::max(largest, (occupancy.row(r) == 0).select(potential.row(r), 0.0).maxCoeff());
+      continue;
+    }
     for (Index c = 0; c < cols; ++c) {
       const double u = potential(r, c);
       if (occupancy(r, c) == 0 && !(std::isfinite(u) && u >= 0.0)) {
@@ -35,7 +42,7 @@ CheckedPotential CheckedPotential::check(OccupancyMap occupancy, FieldMap potent
       }
     }
   }
-  return CheckedPotential(occupancy, potential);
+  return CheckedPotential(occupancy, potential, largest);
 }
 
 CheckedPotential CheckedPotential::built_field(OccupancyMap occupancy, FieldMap field,
@@ -49,7 +56,7 @@ CheckedPotential CheckedPotential::built_field(OccupancyMap occupancy, FieldMap 
       repulsive_potential(1.0, params) + 0.5 * params.attractive_gain * (rows * rows + cols * cols);
   if (std::isfinite(worst) && occupancy.size() > 0 && field.rows() == occupancy.rows() &&
       field.cols() == occupancy.cols()) {
-    return CheckedPotential(occupancy, field);
+    return CheckedPotential(occupancy, field, worst);
   }
   return check(occupancy, field);
 }

@@ -75,13 +75,10 @@ constexpr double kMaxRingBuckets = 65536.0;
 // between two cells of the largest potential, so a ring of unit buckets holds the open
 // cells whenever it has more buckets than that cost plus one (open_list.hpp).
 template <CostModel Model>
-PlanStatus cost_to_goal(const GridGraph& graph, const OccupancyMap& occ, const double* pot,
-                        double lambda, Index goal_id, const Budget& budget, double* g,
-                        std::int64_t& expansions) {
-  double u_max = 0.0;
-  for (Index i = 0; i < occ.size(); ++i) {
-    if (occ.data()[i] == 0) u_max = std::max(u_max, pot[i]);
-  }
+PlanStatus cost_to_goal(const GridGraph& graph, const CheckedPotential& checked, double lambda,
+                        Index goal_id, const Budget& budget, double* g, std::int64_t& expansions) {
+  const double* pot = checked.view().data();
+  const double u_max = checked.free_bound();
   const double max_edge = edge_cost<Model>(kSqrt2, lambda, u_max, u_max);
   if (max_edge + 2.0 <= kMaxRingBuckets) {
     std::size_t buckets = 2;
@@ -171,7 +168,7 @@ NavfnResult plan_navfn(OccupancyView occupancy, FieldView potential, const Cell&
   std::int64_t expansions = 0;
   const PlanStatus field = with_cost_model(params.cost_model, [&](auto tag) {
     constexpr CostModel kModel = decltype(tag)::value;
-    return cost_to_goal<kModel>(graph, occ, pot, lambda, graph.id(goal), budget, g, expansions);
+    return cost_to_goal<kModel>(graph, checked, lambda, graph.id(goal), budget, g, expansions);
   });
   result.expansions = expansions;
   if (field != PlanStatus::REACHED) {

@@ -45,6 +45,26 @@ TEST(CheckedPotential, ABuiltFieldIsTrustedOnlyWhenItsBoundIsFinite) {
   EXPECT_THROW(CheckedPotential::built_field(o, view, absurd), std::invalid_argument);
 }
 
+TEST(CheckedPotential, BoundsThePotentialOnFreeCells) {
+  OccupancyArray occ(2, 3);
+  occ << 0, 1, 0, 0, 0, 1;
+  FieldArray u(2, 3);
+  u << 0.5, 1e9, 2.0, 3.5, 0.0, kInf;  // the obstacles' values do not count
+  const OccupancyMap o(occ.data(), 2, 3);
+  EXPECT_EQ(CheckedPotential::check(o, FieldMap(u.data(), 2, 3)).free_bound(), 3.5);
+  const OccupancyArray walls = OccupancyArray::Ones(2, 3);
+  EXPECT_EQ(CheckedPotential::check(OccupancyMap(walls.data(), 2, 3), FieldMap(u.data(), 2, 3))
+                .free_bound(),
+            0.0);  // no free cell
+  // A built field's bound is the builder's: U_rep at distance 1 plus U_att at the far corner.
+  const OccupancyArray open = OccupancyArray::Zero(2, 3);
+  const FieldArray zero = FieldArray::Zero(2, 3);
+  const FieldParams p = FieldParams::paper_table2();
+  EXPECT_EQ(CheckedPotential::built_field(OccupancyMap(open.data(), 2, 3), FieldMap(zero.data(), 2, 3), p)
+                .free_bound(),
+            repulsive_potential(1.0, p) + 0.5 * p.attractive_gain * (2.0 * 2.0 + 3.0 * 3.0));
+}
+
 TEST(CheckedPotential, CarriesTheOccupancyItWasCheckedOn) {
   OccupancyArray occ(1, 3);
   occ << 0, 1, 0;

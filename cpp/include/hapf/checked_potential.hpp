@@ -21,12 +21,15 @@ class CheckedPotential {
   OccupancyMap occupancy() const { return occupancy_; }
   /// The potential.
   FieldMap view() const { return potential_; }
+  /// A finite upper bound of the potential on free cells: their largest value after check(), the builder's bound after built_field().
+  double free_bound() const { return free_bound_; }
 
  private:
-  CheckedPotential(OccupancyMap occupancy, FieldMap potential)
-      : occupancy_(occupancy), potential_(potential) {}
+  CheckedPotential(OccupancyMap occupancy, FieldMap potential, double free_bound)
+      : occupancy_(occupancy), potential_(potential), free_bound_(free_bound) {}
   OccupancyMap occupancy_;
   FieldMap potential_;
+  double free_bound_;
 };
 
 }  // namespace hapf
