@@ -81,6 +81,11 @@ TEST(Memory, DenseFieldsAreAdvisedForHugePages) {
   // madvise(MADV_HUGEPAGE) flag, set whether or not the kernel has huge pages free.
   const std::string flags = vm_flags_at(field.data() + field.size() / 2);
   EXPECT_NE(flags.find(" hg"), std::string::npos) << flags;
+  // So is a field below glibc's largest mmap threshold (32 MiB), which may come from its
+  // heap: 8 MiB, with at least three whole 2 MiB blocks inside.
+  FieldArray middle = dense_field(1024, 1024);
+  const std::string middle_flags = vm_flags_at(middle.data() + middle.size() / 2);
+  EXPECT_NE(middle_flags.find(" hg"), std::string::npos) << middle_flags;
   // A small or unaligned range is left alone and does not fail.
   double few[3] = {0, 0, 0};
   advise_huge_pages(few, sizeof few);

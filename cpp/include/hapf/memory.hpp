@@ -21,7 +21,7 @@ void set_memory_limit(std::size_t bytes);
 /// The bytes one call may allocate at the moment.
 std::size_t memory_limit();
 
-/// Asks the kernel to back the 2 MiB-aligned interior of [data, data + bytes) with huge pages, for blocks over 32 MiB; a hint, effective before first touch.
+/// Asks the kernel to back the 2 MiB-aligned interior of [data, data + bytes) with huge pages, for blocks over 2 MiB; a hint, effective before first touch.
 void advise_huge_pages(void* data, std::size_t bytes);
 /// An uninitialised rows x cols field whose pages come huge where the kernel allows (for arrays filled completely).
 FieldArray dense_field(Index rows, Index cols);
