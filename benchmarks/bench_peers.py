@@ -329,12 +329,18 @@ def batch_speedup(scale: int, runs: int) -> dict[str, float]:
             for pool in pools.values():
                 list(pool.map(one, range(4)))  # warm up
                 list(pool.map(lambda _: control_kernel(), range(4)))
-            for _ in range(5):  # alternating, medians
-                for workers, seconds in control_round(pools).items():
-                    control[workers].append(seconds)
-                for workers, pool in pools.items():
+            # Alternating, medians; the four batches of a round in a seeded shuffled order,
+            # as bench_threads.speedups() takes them (it says why).
+            order = random.Random(5)
+            batches = [(kind, workers) for kind in ("control", "plans") for workers in pools]
+            for _ in range(5):
+                order.shuffle(batches)
+                for kind, workers in batches:
+                    if kind == "control":
+                        control[workers].append(control_round({workers: pools[workers]})[workers])
+                        continue
                     t0 = time.perf_counter()
-                    list(pool.map(one, range(runs)))
+                    list(pools[workers].map(one, range(runs)))
                     times[workers].append(time.perf_counter() - t0)
     finally:
         hapf.set_num_threads(0)

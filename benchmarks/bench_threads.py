@@ -12,7 +12,8 @@ the same speed, then one at half of it, in consecutive runs), and a ratio of two
 medians taken at different moments mixed those states. Why every round visits the six
 calls in turn: the host's cores slow down for seconds at a time (bench_host.py), and with
 each call's rounds run back to back one slow stretch fell on one call; visited in turn,
-every call's rounds spread over the whole run and meet the same host.
+every call's rounds spread over the whole run and meet the same host. Within a call's
+round, its batches come in a seeded shuffled order (see speedups()).
 hapf's own thread pool is left at its default (one thread per core): that is issue 15's
 figure.
 
@@ -38,6 +39,7 @@ Writes benchmarks/results/threads.md and threads.json.
 
 from __future__ import annotations
 
+import random
 import statistics
 import sys
 import time
@@ -62,8 +64,10 @@ def speedups(cells: dict[str, tuple[Callable[[], Any], int]],
     """For each cell (a call and its batch size): median wall times of its batch on 1 and on
     2 threads, with hapf's pool at its default and with it off (``set_num_threads(1)``),
     and the host control (``control_kernel``) on 1 and on 2 threads. Every round visits
-    the cells in turn, and each cell's measurements within a round are interleaved."""
+    the cells in turn; within a cell's round the three blocks (control, default, serial)
+    and, in each, the one- and two-thread batches come in a shuffled order."""
     settings = {"default": 0, "serial": 1}
+    order = random.Random(15)
     times: dict[str, dict[tuple[str, int], list[float]]] = {
         cell: {(name, workers): [] for name in (*settings, "control") for workers in (1, 2)}
         for cell in cells}
@@ -91,14 +95,28 @@ def speedups(cells: dict[str, tuple[Callable[[], Any], int]],
                     hapf.set_num_threads(0)
                     for pool in pools.values():
                         batch(pool, fn, runs)
-                    for workers, seconds in control_round(pools).items():
-                        t["control", workers].append(seconds)
-                    for name, threads in settings.items():
-                        hapf.set_num_threads(threads)
-                        for workers, pool in pools.items():
-                            t0 = time.perf_counter()
-                            batch(pool, fn, runs)
-                            t[name, workers].append(time.perf_counter() - t0)
+                    # Why shuffled (seeded, as bench_peers.alternate does): in six runs of
+                    # a script that timed four or five fixed orders of these batches in
+                    # turn, this harness's fixed order (control, then each setting's one-
+                    # and two-thread batches) gave the lowest speed-up each time, 0.06 to
+                    # 0.29 below the next order (distance_transform and plan_hybrid at x1
+                    # and x2), in other runs none. A fixed order would carry such an
+                    # effect into every round; shuffled, the rounds spread it.
+                    blocks = ["control", *settings]
+                    order.shuffle(blocks)
+                    for name in blocks:
+                        workers_order = list(pools)
+                        order.shuffle(workers_order)
+                        if name != "control":
+                            hapf.set_num_threads(settings[name])
+                        for workers in workers_order:
+                            if name == "control":
+                                seconds = control_round({workers: pools[workers]})[workers]
+                            else:
+                                t0 = time.perf_counter()
+                                batch(pools[workers], fn, runs)
+                                seconds = time.perf_counter() - t0
+                            t[name, workers].append(seconds)
         finally:
             hapf.set_num_threads(0)
     return {cell: summary(t) for cell, t in times.items()}
@@ -140,7 +158,8 @@ def main() -> int:
             for (scale, name), r in results.items()]
     lines = ["# Two Python threads against one", "",
              "9 alternating rounds (benchmarks/bench_threads.py), each visiting the six calls",
-             "in turn: times are medians, ratios medians of the rounds' ratios. Issue 15's",
+             "in turn, each call's batches in a shuffled order: times are medians, ratios",
+             "medians of the rounds' ratios. Issue 15's",
              "figure is the speed-up with default settings; the serial columns are the same",
              "calls with `set_num_threads(1)`, in the same rounds. p is a lone caller's gain",
              "from the pool, 2 / p the most two serial callers can gain over it, and the last",
