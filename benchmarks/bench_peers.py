@@ -58,6 +58,35 @@ def write_results(name: str, text: str, rows: list[dict[str, Any]]) -> None:
     print(text)
 
 
+def shuffled_rounds(tasks: dict[str, Callable[[], Any]], samples: dict[str, list[float]],
+                    rounds: int, seed: int
+                    ) -> tuple[dict[str, Any], dict[str, Any], list[dict[str, Any]]]:
+    """Each task once untimed (first calls, caches, pools), then ``rounds`` rounds of every
+    task in a seeded shuffled order; each task appends its round's sample (seconds) to
+    ``samples``. Returns the medians and the (fastest, slowest) rounds, in ms (None for a
+    task with no samples), and a JSON row per sample list."""
+    for fn in tasks.values():
+        fn()
+    for v in samples.values():
+        v.clear()
+    order = list(tasks)
+    shuffle = random.Random(seed).shuffle
+    for _ in range(rounds):
+        shuffle(order)
+        for name in order:
+            tasks[name]()
+    med = {k: statistics.median(v) * 1e3 if v else None for k, v in samples.items()}
+    lo_hi = {k: (min(v) * 1e3, max(v) * 1e3) if v else (None, None) for k, v in samples.items()}
+    rows = [{"task": k, "median_ms": med[k], "round_min_ms": lo_hi[k][0],
+             "round_max_ms": lo_hi[k][1], "rounds": len(samples[k])} for k in samples]
+    return med, lo_hi, rows
+
+
+def fmt_ms(v: float | None) -> str:
+    """A time in ms to three decimals, or n/a."""
+    return "n/a" if v is None else f"{v:.3f}"
+
+
 def problem(scale: int) -> dict[str, Any]:
     m = hapf.paper_map(1)
     occ = np.ascontiguousarray(np.repeat(np.repeat(m.occupancy, scale, 0), scale, 1))

@@ -19,6 +19,16 @@ pybind11_add_module(hapf_cpp
   src/bind_path_smoothing.cpp
   src/bind_dynamic_map.cpp
   src/bind_replanner.cpp
+  src/bind_robot_model.cpp
+  src/bind_footprint.cpp
+  src/bind_lidar.cpp
+  src/bind_obstacle_layer.cpp
+  src/bind_scene.cpp
+  src/bind_obstacle_motion.cpp
+  src/bind_configuration_space.cpp
+  src/bind_local_control.cpp
+  src/bind_local_planners.cpp
+  src/bind_rasterise.cpp
 )
 target_include_directories(hapf_cpp PRIVATE src)
 target_link_libraries(hapf_cpp PRIVATE hapf::core)

@@ -72,6 +72,7 @@ class GridMap:
     def free_count(self) -> int: ...
     def cell_to_world(self, cell: Cell) -> Tuple[float, float]: ...
     def cells_to_world(self, cells: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
+    def world_to_cells(self, points: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
     def world_to_cell(self, x: float, y: float) -> Cell: ...
 
 def distance_transform(occupancy: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
@@ -490,3 +491,465 @@ class Replanner:
     def search(self) -> str: ...
     @property
     def goal(self) -> Cell: ...
+
+class DiffDriveLimits:
+    max_speed: float
+    min_speed: float
+    max_angular_speed: float
+    max_accel: float
+    max_decel: float
+    max_angular_accel: float
+    def __init__(
+        self,
+        *,
+        max_speed: float = 0.22,
+        min_speed: float = 0.0,
+        max_angular_speed: float = 2.84,
+        max_accel: float = 2.5,
+        max_decel: float = 2.5,
+        max_angular_accel: float = 3.2,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class LidarParams:
+    beams: int
+    fov: float
+    range_min: float
+    range_max: float
+    noise_std: float
+    seed: int
+    def __init__(
+        self,
+        *,
+        beams: int = 720,
+        fov: float = 4.71238898038469,
+        range_min: float = 0.1,
+        range_max: float = 30.0,
+        noise_std: float = 0.0,
+        seed: int = 0,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class ObstacleLayerParams:
+    obstacle_max_range: float
+    raytrace_max_range: float
+    def __init__(
+        self,
+        *,
+        obstacle_max_range: float = 2.5,
+        raytrace_max_range: float = 3.0,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+Pose = Tuple[float, float, float]
+
+def clip_to_window(
+    state: npt.ArrayLike, command: npt.ArrayLike, dt: float, limits: DiffDriveLimits
+) -> Tuple[float, float]: ...
+def integrate_arc(pose: npt.ArrayLike, velocity: npt.ArrayLike, t: float) -> Pose: ...
+def step_diff_drive(
+    state: npt.ArrayLike, command: npt.ArrayLike, dt: float, limits: DiffDriveLimits
+) -> Tuple[float, float, float, float, float]: ...
+def wrap_angle(angle: float) -> float: ...
+
+class Footprint:
+    @staticmethod
+    def disc(radius: float) -> Footprint: ...
+    @staticmethod
+    def polygon(vertices: npt.ArrayLike) -> Footprint: ...
+    @property
+    def is_disc(self) -> bool: ...
+    @property
+    def radius(self) -> float: ...
+    @property
+    def inscribed_radius(self) -> float: ...
+    @property
+    def vertices(self) -> npt.NDArray[np.float64]: ...
+    def placed(self, pose: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
+    def clearance_to_disc(self, pose: npt.ArrayLike, disc: npt.ArrayLike) -> float: ...
+    def clearance_to_box(self, pose: npt.ArrayLike, box: npt.ArrayLike) -> float: ...
+
+def lidar_scan(
+    occupancy: npt.ArrayLike,
+    pose: npt.ArrayLike,
+    *,
+    resolution: float = 1.0,
+    origin: Tuple[float, float] = (0.0, 0.0),
+    beams: int = 720,
+    fov: float = 4.71238898038469,
+    range_min: float = 0.1,
+    range_max: float = 30.0,
+    discs: Optional[npt.ArrayLike] = None,
+    boxes: Optional[npt.ArrayLike] = None,
+    noise_std: float = 0.0,
+    seed: int = 0,
+) -> npt.NDArray[np.float64]: ...
+
+class ObstacleLayer:
+    def __init__(
+        self,
+        static_occupancy: npt.ArrayLike,
+        *,
+        resolution: float = 1.0,
+        origin: Tuple[float, float] = (0.0, 0.0),
+        params: ObstacleLayerParams = ...,
+    ) -> None: ...
+    def update(
+        self, map: DynamicMap, sensor: npt.ArrayLike, ranges: npt.ArrayLike, lidar: LidarParams
+    ) -> MapUpdate: ...
+    @property
+    def marks(self) -> npt.NDArray[np.bool_]: ...
+    def young_marks(self, updates: int) -> npt.NDArray[np.bool_]: ...
+    @property
+    def updates(self) -> int: ...
+    @property
+    def params(self) -> ObstacleLayerParams: ...
+
+class Scene:
+    def __init__(self, map: GridMap) -> None: ...
+    def set_shapes(
+        self, discs: Optional[npt.ArrayLike] = None, boxes: Optional[npt.ArrayLike] = None
+    ) -> None: ...
+    @property
+    def discs(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def boxes(self) -> npt.NDArray[np.float64]: ...
+    def clearance(self, footprint: Footprint, pose: npt.ArrayLike, *, reach: float = 1.0) -> float: ...
+    def swept_clearance(
+        self,
+        footprint: Footprint,
+        pose: npt.ArrayLike,
+        velocity: npt.ArrayLike,
+        dt: float,
+        *,
+        reach: float,
+        max_step: float,
+    ) -> float: ...
+    def shapes_swept_clearance(
+        self,
+        footprint: Footprint,
+        pose: npt.ArrayLike,
+        discs_before: npt.ArrayLike,
+        boxes_before: npt.ArrayLike,
+        *,
+        reach: float,
+        max_step: float,
+    ) -> float: ...
+    def scan(self, sensor: npt.ArrayLike, params: LidarParams) -> npt.NDArray[np.float64]: ...
+    def scan_hits(
+        self, sensor: npt.ArrayLike, params: LidarParams
+    ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.int32]]: ...
+    def set_shapes_from(self, motion: ObstacleMotion) -> None: ...
+
+class ObstacleMotion:
+    def __init__(
+        self, grid: GridMap, static_distance: npt.ArrayLike, obstacles: list[Dict[str, Any]]
+    ) -> None: ...
+    def step(self, dt: float, turns: npt.ArrayLike) -> None: ...
+    @property
+    def random_walks(self) -> int: ...
+    @property
+    def positions(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def velocities(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def legs(self) -> list[int]: ...
+
+def configuration_space(distance: npt.ArrayLike, threshold: float) -> npt.NDArray[np.bool_]: ...
+def follow_configuration_space(
+    distance: npt.ArrayLike, threshold: float, box: Tuple[int, int, int, int], cspace: npt.NDArray[np.bool_]
+) -> Tuple[npt.NDArray[np.int64], npt.NDArray[np.int64]]: ...
+def guard_command(
+    grid: GridMap,
+    distance: npt.ArrayLike,
+    threshold: float,
+    state: npt.ArrayLike,
+    command: npt.ArrayLike,
+    dt: float,
+    limits: DiffDriveLimits,
+    *,
+    layer: Optional[ObstacleLayer] = None,
+    mark_age: int = 10,
+    radius: float = 0.0,
+    mark_speed: float = 0.0,
+    movers: Optional[npt.ArrayLike] = None,
+) -> Tuple[float, float, npt.NDArray[np.float64]]: ...
+def summed_repulsion(
+    grid: GridMap,
+    occupancy: npt.ArrayLike,
+    position: npt.ArrayLike,
+    radius: float,
+    influence: float,
+    cap: float,
+) -> Tuple[float, float]: ...
+
+def disc_cells(
+    center: npt.ArrayLike, radius: float, shape: Tuple[int, int], *, inclusive: bool
+) -> npt.NDArray[np.int64]: ...
+def fill_disc(
+    occupancy: npt.NDArray[Any], center: npt.ArrayLike, radius: float, *, inclusive: bool
+) -> None: ...
+class LocalCostmapParams:
+    inflation_radius: float
+    cost_scaling_factor: float
+    collision_margin: float
+    def __init__(
+        self,
+        *,
+        inflation_radius: float = 0.55,
+        cost_scaling_factor: float = 3.0,
+        collision_margin: float = 1.0,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class DwaParams:
+    vx_samples: int
+    vtheta_samples: int
+    min_vel_x: float
+    sim_time: float
+    time_granularity: float
+    forward_point_distance: float
+    prune_distance: float
+    base_obstacle_scale: float
+    path_dist_scale: float
+    path_align_scale: float
+    goal_dist_scale: float
+    goal_align_scale: float
+    oscillation_scale: float
+    oscillation_reset_dist: float
+    oscillation_reset_angle: float
+    def __init__(
+        self,
+        *,
+        vx_samples: int = 20,
+        vtheta_samples: int = 20,
+        min_vel_x: float = 0.0,
+        sim_time: float = 1.7,
+        time_granularity: float = 0.1,
+        forward_point_distance: float = 0.1,
+        prune_distance: float = 2.0,
+        base_obstacle_scale: float = 0.02,
+        path_dist_scale: float = 32.0,
+        path_align_scale: float = 32.0,
+        goal_dist_scale: float = 24.0,
+        goal_align_scale: float = 24.0,
+        oscillation_scale: float = 1.0,
+        oscillation_reset_dist: float = 0.05,
+        oscillation_reset_angle: float = 0.2,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class MppiParams:
+    batch_size: int
+    time_steps: int
+    model_dt: float
+    iteration_count: int
+    temperature: float
+    gamma: float
+    vx_std: float
+    wz_std: float
+    seed: int
+    prune_distance: float
+    constraint_weight: float
+    cost_weight: float
+    cost_critical_cost: float
+    cost_collision_cost: float
+    cost_near_goal_distance: float
+    cost_trajectory_point_step: int
+    goal_weight: float
+    goal_threshold_to_consider: float
+    goal_angle_weight: float
+    goal_angle_threshold_to_consider: float
+    path_align_weight: float
+    path_align_threshold_to_consider: float
+    path_align_offset_from_furthest: int
+    path_align_trajectory_point_step: int
+    path_align_max_path_occupancy_ratio: float
+    path_follow_weight: float
+    path_follow_offset_from_furthest: int
+    path_follow_threshold_to_consider: float
+    path_angle_weight: float
+    path_angle_offset_from_furthest: int
+    path_angle_threshold_to_consider: float
+    path_angle_max_angle_to_furthest: float
+    prefer_forward_weight: float
+    prefer_forward_threshold_to_consider: float
+    def __init__(
+        self,
+        *,
+        batch_size: int = 2000,
+        time_steps: int = 56,
+        model_dt: float = 0.05,
+        iteration_count: int = 1,
+        temperature: float = 0.3,
+        gamma: float = 0.015,
+        vx_std: float = 0.2,
+        wz_std: float = 0.4,
+        seed: int = 0,
+        prune_distance: float = 1.7,
+        constraint_weight: float = 4.0,
+        cost_weight: float = 3.81,
+        cost_critical_cost: float = 300.0,
+        cost_collision_cost: float = 1000000.0,
+        cost_near_goal_distance: float = 0.5,
+        cost_trajectory_point_step: int = 2,
+        goal_weight: float = 5.0,
+        goal_threshold_to_consider: float = 1.4,
+        goal_angle_weight: float = 3.0,
+        goal_angle_threshold_to_consider: float = 0.5,
+        path_align_weight: float = 14.0,
+        path_align_threshold_to_consider: float = 0.5,
+        path_align_offset_from_furthest: int = 20,
+        path_align_trajectory_point_step: int = 4,
+        path_align_max_path_occupancy_ratio: float = 0.07,
+        path_follow_weight: float = 5.0,
+        path_follow_offset_from_furthest: int = 5,
+        path_follow_threshold_to_consider: float = 1.4,
+        path_angle_weight: float = 2.0,
+        path_angle_offset_from_furthest: int = 4,
+        path_angle_threshold_to_consider: float = 0.5,
+        path_angle_max_angle_to_furthest: float = 1.0,
+        prefer_forward_weight: float = 5.0,
+        prefer_forward_threshold_to_consider: float = 0.5,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class RppParams:
+    desired_linear_vel: float
+    lookahead_dist: float
+    min_lookahead_dist: float
+    max_lookahead_dist: float
+    lookahead_time: float
+    use_velocity_scaled_lookahead_dist: bool
+    min_approach_linear_velocity: float
+    approach_velocity_scaling_dist: float
+    use_regulated_linear_velocity_scaling: bool
+    regulated_linear_scaling_min_radius: float
+    regulated_linear_scaling_min_speed: float
+    use_cost_regulated_linear_velocity_scaling: bool
+    cost_scaling_dist: float
+    cost_scaling_gain: float
+    use_rotate_to_heading: bool
+    rotate_to_heading_min_angle: float
+    rotate_to_heading_angular_vel: float
+    use_collision_detection: bool
+    max_allowed_time_to_collision_up_to_carrot: float
+    def __init__(
+        self,
+        *,
+        desired_linear_vel: float = 0.5,
+        lookahead_dist: float = 0.6,
+        min_lookahead_dist: float = 0.3,
+        max_lookahead_dist: float = 0.9,
+        lookahead_time: float = 1.5,
+        use_velocity_scaled_lookahead_dist: bool = False,
+        min_approach_linear_velocity: float = 0.05,
+        approach_velocity_scaling_dist: float = 0.6,
+        use_regulated_linear_velocity_scaling: bool = True,
+        regulated_linear_scaling_min_radius: float = 0.9,
+        regulated_linear_scaling_min_speed: float = 0.25,
+        use_cost_regulated_linear_velocity_scaling: bool = True,
+        cost_scaling_dist: float = 0.3,
+        cost_scaling_gain: float = 1.0,
+        use_rotate_to_heading: bool = True,
+        rotate_to_heading_min_angle: float = 0.785,
+        rotate_to_heading_angular_vel: float = 1.8,
+        use_collision_detection: bool = True,
+        max_allowed_time_to_collision_up_to_carrot: float = 1.0,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class LocalPlan:
+    @property
+    def status(self) -> PlanStatus: ...
+    @property
+    def command(self) -> Tuple[float, float]: ...
+    @property
+    def trajectory(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def score(self) -> float: ...
+    @property
+    def candidates(self) -> int: ...
+
+def local_collision(
+    grid: GridMap,
+    distance: npt.ArrayLike,
+    footprint: Footprint,
+    pose: npt.ArrayLike,
+    *,
+    costmap: LocalCostmapParams = ...,
+) -> bool: ...
+def dynamic_window(
+    state: npt.ArrayLike, dt: float, limits: DiffDriveLimits
+) -> Tuple[float, float, float, float]: ...
+
+class Dwa:
+    def __init__(self, params: DwaParams = ...) -> None: ...
+    @property
+    def params(self) -> DwaParams: ...
+    def compute(
+        self,
+        grid: GridMap,
+        distance: npt.ArrayLike,
+        footprint: Footprint,
+        state: npt.ArrayLike,
+        path: npt.ArrayLike,
+        goal: npt.ArrayLike,
+        dt: float,
+        limits: DiffDriveLimits,
+        *,
+        costmap: LocalCostmapParams = ...,
+    ) -> LocalPlan: ...
+    def reset(self) -> None: ...
+
+class Mppi:
+    def __init__(self, params: MppiParams = ...) -> None: ...
+    @property
+    def params(self) -> MppiParams: ...
+    def compute(
+        self,
+        grid: GridMap,
+        distance: npt.ArrayLike,
+        footprint: Footprint,
+        state: npt.ArrayLike,
+        path: npt.ArrayLike,
+        goal: npt.ArrayLike,
+        dt: float,
+        limits: DiffDriveLimits,
+        *,
+        costmap: LocalCostmapParams = ...,
+    ) -> LocalPlan: ...
+    @property
+    def control_sequence(self) -> npt.NDArray[np.float64]: ...
+    def reset(self) -> None: ...
+
+def rpp_compute(
+    params: RppParams,
+    grid: GridMap,
+    distance: npt.ArrayLike,
+    footprint: Footprint,
+    state: npt.ArrayLike,
+    path: npt.ArrayLike,
+    goal: npt.ArrayLike,
+    dt: float,
+    limits: DiffDriveLimits,
+    *,
+    costmap: LocalCostmapParams = ...,
+) -> LocalPlan: ...
+def regulated_linear_velocity(
+    params: RppParams, curvature: float, obstacle_distance: float, remaining: float
+) -> float: ...

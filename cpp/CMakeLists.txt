@@ -22,6 +22,23 @@ add_library(hapf_core STATIC
   src/parallel.cpp
   src/memory.cpp
   src/field_pool.cpp
+  src/robot_model.cpp
+  src/shapes.cpp
+  src/footprint.cpp
+  src/lidar.cpp
+  src/obstacle_layer.cpp
+  src/scene.cpp
+  src/grid_ray.cpp
+  src/obstacle_motion.cpp
+  src/configuration_space.cpp
+  src/motion_guard.cpp
+  src/repulsion.cpp
+  src/rasterise.cpp
+  src/local_costmap.cpp
+  src/local_plan.cpp
+  src/dwa.cpp
+  src/mppi.cpp
+  src/rpp.cpp
 )
 add_library(hapf::core ALIAS hapf_core)
 target_include_directories(hapf_core PUBLIC

@@ -72,6 +72,16 @@ void bind_grid(py::module_& m) {
           "World (x, y) in metres of an (N, 2) array of (row, col) cell coordinates (a path; "
           "real values allowed), as an (N, 2) float64 array.")
       .def(
+          "world_to_cells",
+          [](const GridMap& g, const py::handle& points) {
+            const PathArray p = to_path(points, "points");
+            return to_numpy_owned(g.world_to_cells(p));
+          },
+          py::arg("points"),
+          "Real-valued (row, col) cell coordinates of an (N, 2) array of world (x, y) points, "
+          "as an (N, 2) float64 array: the inverse of cells_to_world (a cell's centre at "
+          "integer coordinates), with no bounds check.")
+      .def(
           "world_to_cell",
           [](const GridMap& g, double x, double y) { return to_tuple(g.world_to_cell({x, y})); },
           py::arg("x"), py::arg("y"),

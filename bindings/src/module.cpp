@@ -22,6 +22,16 @@ void bind_navfn(py::module_& m);
 void bind_path_smoothing(py::module_& m);
 void bind_dynamic_map(py::module_& m);
 void bind_replanner(py::module_& m);
+void bind_robot_model(py::module_& m);
+void bind_footprint(py::module_& m);
+void bind_lidar(py::module_& m);
+void bind_obstacle_layer(py::module_& m);
+void bind_scene(py::module_& m);
+void bind_rasterise(py::module_& m);
+void bind_local_control(py::module_& m);
+void bind_local_planners(py::module_& m);
+void bind_configuration_space(py::module_& m);
+void bind_obstacle_motion(py::module_& m);
 }  // namespace hapf::py_bind
 
 PYBIND11_MODULE(hapf_cpp, m) {
@@ -53,4 +63,14 @@ PYBIND11_MODULE(hapf_cpp, m) {
   hapf::py_bind::bind_path_smoothing(m);
   hapf::py_bind::bind_dynamic_map(m);
   hapf::py_bind::bind_replanner(m);
+  hapf::py_bind::bind_robot_model(m);
+  hapf::py_bind::bind_footprint(m);
+  hapf::py_bind::bind_lidar(m);
+  hapf::py_bind::bind_obstacle_layer(m);
+  hapf::py_bind::bind_obstacle_motion(m);
+  hapf::py_bind::bind_scene(m);
+  hapf::py_bind::bind_rasterise(m);
+  hapf::py_bind::bind_local_control(m);
+  hapf::py_bind::bind_local_planners(m);
+  hapf::py_bind::bind_configuration_space(m);
 }

@@ -69,6 +69,42 @@ MapUpdate DynamicMap::set_cells(const Eigen::Ref<const CellList>& cells, bool oc
   return occupied ? set_occupied(cells) : set_free(cells);
 }
 
+std::vector<CellBox> DynamicMap::cluster_flips(const std::vector<Cell>& flips, const CellBox& all,
+                                               Index margin) const {
+  // 1. The flips' boxes in tiles of at least 16 cells (and of the cap): a handful of
+  //    boxes however many cells flipped.
+  const Index tile = std::max<Index>(16, margin);
+  const Index tile_rows = (rows() + tile - 1) / tile, tile_cols = (cols() + tile - 1) / tile;
+  if (margin >= std::max(rows(), cols()) || tile_rows * tile_cols > 4096) return {all};
+  std::vector<CellBox> tiles(static_cast<size_t>(tile_rows * tile_cols));
+  for (const Cell& f : flips) tiles[static_cast<size_t>((f.row / tile) * tile_cols + f.col / tile)].include(f.row, f.col);
+  std::vector<CellBox> boxes;
+  for (const CellBox& b : tiles) {
+    if (!b.empty()) boxes.push_back(b);
+  }
+  if (boxes.size() > 64) return {all};  // a change all over: one window is as cheap
+  // 2. Boxes whose windows would meet are merged, until none do: no cell is recomputed
+  //    twice, and each window is no larger than its flips' box grown by the cap.
+  const auto meet = [margin](const CellBox& a, const CellBox& b) {
+    return a.row0 < b.row1 + 2 * margin && b.row0 < a.row1 + 2 * margin &&
+           a.col0 < b.col1 + 2 * margin && b.col0 < a.col1 + 2 * margin;
+  };
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < boxes.size() && !merged; ++i) {
+      for (size_t j = i + 1; j < boxes.size(); ++j) {
+        if (meet(boxes[i], boxes[j])) {
+          boxes[i].unite(boxes[j]);
+          boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+          break;
+        }
+      }
+    }
+  }
+  return boxes;
+}
+
 MapUpdate DynamicMap::update(const Eigen::Ref<const CellList>& occupied,
                              const Eigen::Ref<const CellList>& freed) {
   // Step 1: every cell is checked, and the box of those that would flip found, before
@@ -77,27 +113,38 @@ MapUpdate DynamicMap::update(const Eigen::Ref<const CellList>& occupied,
   check_cells(occupied);
   check_cells(freed);
   CellBox flipped;
+  std::vector<Cell> flips;
   for (Index i = 0; i < occupied.rows(); ++i) {
-    if (occupancy_(occupied(i, 0), occupied(i, 1)) == 0) flipped.include(occupied(i, 0), occupied(i, 1));
+    if (occupancy_(occupied(i, 0), occupied(i, 1)) == 0) {
+      flipped.include(occupied(i, 0), occupied(i, 1));
+      flips.push_back({occupied(i, 0), occupied(i, 1)});
+    }
   }
   for (Index i = 0; i < freed.rows(); ++i) {
-    if (occupancy_(freed(i, 0), freed(i, 1)) != 0) flipped.include(freed(i, 0), freed(i, 1));
+    if (occupancy_(freed(i, 0), freed(i, 1)) != 0) {
+      flipped.include(freed(i, 0), freed(i, 1));
+      flips.push_back({freed(i, 0), freed(i, 1)});
+    }
   }
   MapUpdate update;
   if (flipped.empty()) {
     update.version = version_;
     return update;
   }
-  // Step 2: the window W whose distances may change below the cap, and the block that
-  // holds every obstacle within the cap of W (the header's argument). With no cap, both
-  // are the whole grid.
+  // Step 2: the windows W whose distances may change below the cap, and the blocks that
+  // hold every obstacle within the cap of each (the header's argument). With no cap, one
+  // window, the whole grid. Flips far apart (people scattered over a room) get windows
+  // of their own: each window's transform reads the occupancy after every flip, so it is
+  // exact on its own, and two small windows cost less than the box round both.
   const Index margin = std::isinf(cap_) ? std::max(rows(), cols())
                                         : static_cast<Index>(std::ceil(cap_));
-  const CellBox window = flipped.grown(margin, rows(), cols());
-  const CellBox block = flipped.grown(2 * margin, rows(), cols());
-  // The block's transform (8 bytes a cell at most) and the transform's scratch.
-  require_memory(block.row1 - block.row0, block.col1 - block.col0, kDistanceBytesPerCell,
-                 "DynamicMap update");
+  const std::vector<CellBox> clusters = cluster_flips(flips, flipped, margin);
+  for (const CellBox& c : clusters) {
+    const CellBox block = c.grown(2 * margin, rows(), cols());
+    // The block's transform (8 bytes a cell at most) and the transform's scratch.
+    require_memory(block.row1 - block.row0, block.col1 - block.col0, kDistanceBytesPerCell,
+                   "DynamicMap update");
+  }
   const OccupancyArray before = occupancy_.block(flipped.row0, flipped.col0,
                                                  flipped.row1 - flipped.row0,
                                                  flipped.col1 - flipped.col0);
@@ -109,37 +156,42 @@ MapUpdate DynamicMap::update(const Eigen::Ref<const CellList>& occupied,
     update.version = version_;
     return update;
   }
-  // Step 3: the block's exact transform, written into W. A value above the cap that
+  // Step 3: each block's exact transform, written into its W. A value above the cap that
   // replaces one above the cap is left as it was: both are only promised to be >= cap,
   // and skipping them keeps the reported change to where the distance really moved.
   // The block is read in place (a strided view), and its distances go into a buffer kept
   // between updates. Why kept: a fresh multi-MB buffer costs a page fault per 4 KiB, as
   // much as the transform of the block itself. Only W's rows need the row pass; the
   // column pass needs the whole block.
-  const Index block_rows = block.row1 - block.row0;
-  const Index block_cols = block.col1 - block.col0;
-  const OccupancyView sub = occupancy_.block(block.row0, block.col0, block_rows, block_cols);
-  block_distance_.resize(window.row1 - window.row0, block_cols);
-  distance_transform_rows_into(sub, window.row0 - block.row0, window.row1 - block.row0,
-                               block_distance_);
-  const FieldArray& d = block_distance_;
-  CellBox changed;
-  for (Index r = window.row0; r < window.row1; ++r) {
-    const double* from = &d(r - window.row0, window.col0 - block.col0);
-    double* to = &distance_(r, 0);
-    for (Index c = window.col0; c < window.col1; ++c) {
-      const double now = from[c - window.col0];
-      const double was = to[c];
-      if (now == was || (now > cap_ && was > cap_)) continue;
-      to[c] = now;
-      changed.include(r, c);
+  CellBox changed, recomputed;
+  for (const CellBox& c : clusters) {
+    const CellBox window = c.grown(margin, rows(), cols());
+    const CellBox block = c.grown(2 * margin, rows(), cols());
+    const Index block_rows = block.row1 - block.row0;
+    const Index block_cols = block.col1 - block.col0;
+    const OccupancyView sub = occupancy_.block(block.row0, block.col0, block_rows, block_cols);
+    block_distance_.resize(window.row1 - window.row0, block_cols);
+    distance_transform_rows_into(sub, window.row0 - block.row0, window.row1 - block.row0,
+                                 block_distance_);
+    const FieldArray& d = block_distance_;
+    for (Index r = window.row0; r < window.row1; ++r) {
+      const double* from = &d(r - window.row0, window.col0 - block.col0);
+      double* to = &distance_(r, 0);
+      for (Index col = window.col0; col < window.col1; ++col) {
+        const double now = from[col - window.col0];
+        const double was = to[col];
+        if (now == was || (now > cap_ && was > cap_)) continue;
+        to[col] = now;
+        changed.include(r, col);
+      }
     }
+    recomputed.unite(window);
   }
   // Step 4: the version and the history that changed_since() reads.
   ++version_;
   history_.emplace_back(version_, changed);
   if (history_.size() > kHistory) history_.erase(history_.begin());
-  update.recomputed = window;
+  update.recomputed = recomputed;
   update.changed = changed;
   update.version = version_;
   return update;

@@ -87,6 +87,17 @@ Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> GridMap::cells_to_worl
   return xy;
 }
 
+Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> GridMap::world_to_cells(
+    const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>& points) const {
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> rc(points.rows(), 2);
+  const GridFrame f = frame();
+  for (Index i = 0; i < points.rows(); ++i) {
+    rc(i, 1) = f.col_of(points(i, 0));
+    rc(i, 0) = f.row_of(points(i, 1));
+  }
+  return rc;
+}
+
 Cell GridMap::world_to_cell(const WorldPoint& point) const {
   if (std::isnan(point.x) || std::isnan(point.y)) {
     throw std::invalid_argument("world point must not be NaN");

@@ -1,5 +1,7 @@
 #include "hapf/paper_maps.hpp"
 
+#include "hapf/rasterise.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -47,17 +49,9 @@ void add_rectangle(OccupancyArray& occupancy, Index row0, Index row1, Index col0
 }
 
 void add_disc(OccupancyArray& occupancy, Index row, Index col, Index radius) {
-  const Index r0 = std::max<Index>(row - radius, 0);
-  const Index r1 = std::min<Index>(row + radius, occupancy.rows() - 1);
-  const Index c0 = std::max<Index>(col - radius, 0);
-  const Index c1 = std::min<Index>(col + radius, occupancy.cols() - 1);
-  for (Index r = r0; r <= r1; ++r) {
-    for (Index c = c0; c <= c1; ++c) {
-      const Index dr = r - row;
-      const Index dc = c - col;
-      if (dr * dr + dc * dc < radius * radius) occupancy(r, c) = 1;
-    }
-  }
+  // The one rasteriser, with the boundary the paper's maps were drawn with.
+  fill_disc(occupancy, static_cast<double>(row), static_cast<double>(col), static_cast<double>(radius),
+            Boundary::Exclusive);
 }
 
 PaperMap paper_map(int number) {

@@ -453,8 +453,14 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Simulate a robot on a scenario file (the format is in the "
                                    "README) and write summary.json, steps.csv, obstacles.csv "
                                    "and animation.gif (and animation.mp4 where ffmpeg is "
-                                   "installed). Exit status 0 when it reached the goal.")
-    p.add_argument("scenario", help="a scenario YAML file (maps/scenarios/ has five)")
+                                   "installed). Exit status 0 when it reached the goal. "
+                                   "A method is issue 14's name or <global>+<local>: a "
+                                   "global planner (hybrid, navfn, astar, dstar) and a "
+                                   "local planner (apf, dwa, mppi, rpp, pure_pursuit); "
+                                   "hybrid+apf is the paper's layered form, navfn+mppi "
+                                   "Nav2's default stack.")
+    p.add_argument("scenario", help="a scenario YAML file (maps/scenarios/ has the shipped "
+                   "ones)")
     p.add_argument("--method", choices=tuple(METHODS), default="hybrid+apf",
                    help="; ".join(f"{m}: {summary(m)}" for m in METHODS))
     p.add_argument("--seed", type=int, help="overrides the scenario's seed")

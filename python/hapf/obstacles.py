@@ -43,9 +43,8 @@ def disc_cells(center: Point, radius: float, shape: Shape) -> np.ndarray:
     """(N, 2) int64 cells of a ``shape`` grid whose centres lie within ``radius`` of ``center``."""
     r, c = (_check("center", v) for v in center)
     radius = _check("radius", radius, positive=True)
-    rr, cc = _box_cells(shape, r - radius, r + radius, c - radius, c + radius)
-    inside = (rr - r) ** 2 + (cc - c) ** 2 <= radius * radius
-    return np.stack([rr[inside], cc[inside]], axis=1).astype(np.int64) if inside.any() else _EMPTY
+    # The one rasteriser, with the boundary moving obstacles are drawn with (inclusive).
+    return hapf_cpp.disc_cells((r, c), radius, tuple(shape), inclusive=True)
 
 
 def rect_cells(center: Point, size: tuple[float, float], shape: Shape) -> np.ndarray:

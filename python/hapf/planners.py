@@ -46,13 +46,16 @@ COMMON_OPTIONS: dict[str, Option] = {
 def blocked_cells(grid: hapf_cpp.GridMap, robot_radius: float) -> np.ndarray:
     """The configuration space: obstacles, and cells within ``robot_radius`` (cells) of one.
 
-    Derived from the distance transform (no second dilation pass).
+    Derived from the distance transform (no second dilation pass) by the one
+    configuration-space function, :func:`hapf_cpp.configuration_space`, that the
+    simulator's robot map uses too (with its rasterisation margin added to the radius).
     """
     if not (robot_radius >= 0.0 and np.isfinite(robot_radius)):
         raise ValueError(f"robot_radius must be finite and >= 0, got {robot_radius}")
     if robot_radius == 0.0:
         return np.asarray(grid.occupancy)
-    return hapf_cpp.distance_transform(grid.occupancy) <= robot_radius
+    return hapf_cpp.configuration_space(hapf_cpp.distance_transform(grid.occupancy),
+                                        robot_radius)
 
 
 def configuration_space(grid: hapf_cpp.GridMap, values: Mapping[str, Any]) -> hapf_cpp.GridMap:

@@ -46,8 +46,8 @@ class TrapMap:
 
 
 def _disc(occ: np.ndarray, centre: tuple[float, float], radius: float) -> None:
-    rr, cc = np.ogrid[: occ.shape[0], : occ.shape[1]]
-    occ[(rr - centre[0]) ** 2 + (cc - centre[1]) ** 2 < radius**2] = True
+    # The one rasteriser, with the boundary the trap suite was drawn with.
+    hapf_cpp.fill_disc(occ, centre, radius, inclusive=False)
 
 
 def _u_trap(rng: np.random.Generator) -> tuple[np.ndarray, Cell, Cell]:

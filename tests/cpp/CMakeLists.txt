@@ -31,6 +31,16 @@ add_executable(hapf_tests
   test_reachability.cpp
   test_navfn.cpp
   test_path_smoothing.cpp
+  test_robot_model.cpp
+  test_footprint.cpp
+  test_lidar.cpp
+  test_obstacle_layer.cpp
+  test_scene.cpp
+  test_rasterise.cpp
+  test_local_costmap.cpp
+  test_dwa.cpp
+  test_mppi.cpp
+  test_rpp.cpp
 )
 target_link_libraries(hapf_tests PRIVATE hapf::core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(hapf_tests DISCOVERY_TIMEOUT 60)

@@ -78,7 +78,8 @@ def test_stub_parameter_classes_match_their_declarations():
     """The stub's parameter classes are checked against the module's declaration table."""
     classes = _stub_classes()
     for cls in (hapf_cpp.FieldParams, hapf_cpp.ApfParams, hapf_cpp.AStarParams,
-                hapf_cpp.NavfnParams):
+                hapf_cpp.NavfnParams, hapf_cpp.DiffDriveLimits, hapf_cpp.LidarParams,
+                hapf_cpp.ObstacleLayerParams):
         node = classes[cls.__name__]
         fields = [(n.target.id, ast.unparse(n.annotation)) for n in node.body
                   if isinstance(n, ast.AnnAssign) and not n.target.id.startswith("_")]

@@ -130,15 +130,11 @@ def test_a_collision_is_found_between_steps():
     class Straight(sim.controllers.Controller):
         name = "straight"
 
-        def act(self, world, robot, changed):
-            return np.array([0.0, 1.0])  # east, in (row, col)
+        def act(self, obs):
+            return sim.Command(v=6.0, direction=(1.0, 0.0))  # east
 
-    sim.controllers.METHODS["straight"] = Straight
-    try:
-        episode = sim.run_episode(scenario, "straight")
-    finally:
-        del sim.controllers.METHODS["straight"]
-    assert episode.status == "COLLISION"
+    episode = sim.run_episode(scenario, Straight())  # an instance runs as a name does
+    assert episode.status == "COLLISION" and episode.method == "straight"
     assert episode.steps[-1]["x"] < 100
 
 
@@ -178,9 +174,13 @@ def test_the_command_line(tmp_path):
 def test_methods_are_one_registry_entry_each():
     from hapf.sim import controllers
 
-    assert tuple(controllers.METHODS) == ("apf", "apf+random_walk", "apf+virtual_obstacle",
-                                          "apf+wall_following", "apf+subgoals", "hybrid-replan",
-                                          "hybrid-dstar", "hybrid+apf")
+    assert tuple(controllers.METHODS)[:8] == ("apf", "apf+random_walk", "apf+virtual_obstacle",
+                                              "apf+wall_following", "apf+subgoals",
+                                              "hybrid-replan", "hybrid-dstar", "hybrid+apf")
+    # Then every <global>+<local> composition but hybrid+apf, each once.
+    rest = tuple(controllers.METHODS)[8:]
+    assert len(rest) == len(set(rest)) == 4 * 5 - 1
+    assert controllers.METHODS["hybrid+apf"] is controllers.HybridApf
     assert controllers.summary("hybrid-dstar").startswith("The Replanner (D* Lite)")
     with pytest.raises(ValueError, match="new name"):
         controllers.register(controllers.HybridApf)

@@ -17,6 +17,8 @@
 //    distance (an integer) where it is at most C^2, hence the same double, bit for bit.
 //    Where the block sees no obstacle within C, its value is above C (or +inf).
 // With C = +inf the window is the whole grid: exact everywhere, and a full transform.
+// Flips far apart are recomputed in windows of their own (each is exact by the same
+// argument, its block read after every flip), as Nav2 updates each layer's bounds.
 #pragma once
 
 #include "hapf/grid.hpp"
@@ -52,7 +54,7 @@ using CellList = CellPath;
 /// What one update did.
 struct MapUpdate {
   std::int64_t cells_flipped = 0;  ///< Cells whose occupancy changed.
-  CellBox recomputed;              ///< The window whose distances were recomputed (empty when none flipped).
+  CellBox recomputed;              ///< The box round the windows whose distances were recomputed (empty when none flipped).
   CellBox changed;                 ///< The bounding box of the cells whose distance changed.
   std::uint64_t version = 0;       ///< The map's version after the update.
 };
@@ -93,6 +95,8 @@ class DynamicMap {
 
  private:
   void check_cells(const Eigen::Ref<const CellList>& cells) const;
+  // The boxes of flips whose windows are recomputed apart (one, `all`, when they are many or the cap is infinite).
+  std::vector<CellBox> cluster_flips(const std::vector<Cell>& flips, const CellBox& all, Index margin) const;
 
   OccupancyArray occupancy_;
   FieldArray distance_;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 
 namespace hapf {
@@ -33,12 +34,6 @@ struct Cell {
   friend bool operator==(const Cell& a, const Cell& b) { return a.row == b.row && a.col == b.col; }
   /// Negation of ==.
   friend bool operator!=(const Cell& a, const Cell& b) { return !(a == b); }
-};
-
-/// A point in world coordinates (metres, the ROS map frame): x along columns, y upward.
-struct WorldPoint {
-  double x = 0.0;  ///< Metres along the column axis.
-  double y = 0.0;  ///< Metres upward, from the bottom row toward row 0.
 };
 
 /// Read-only view of an occupancy whose owner outlives the view.
@@ -65,6 +60,37 @@ void require_in_bounds(Index rows, Index cols, const Cell& cell, const char* wha
 /// Throws std::invalid_argument naming `what` when the array has no cells.
 void require_non_empty(Index rows, Index cols, const char* what);
 
+/// A point in world coordinates (metres, the ROS map frame): x along columns, y upward.
+struct WorldPoint {
+  double x = 0.0;  ///< Metres along the column axis.
+  double y = 0.0;  ///< Metres upward, from the bottom row toward row 0.
+};
+
+/// The placement of a rows x cols grid in the world, and the one conversion between
+/// world (x, y) and real-valued (row, col) cell coordinates (a cell's centre at integers).
+struct GridFrame {
+  Index rows = 0;          ///< Rows.
+  Index cols = 0;          ///< Columns.
+  double resolution = 1;   ///< Metres per cell.
+  double origin_x = 0;     ///< World x of the lower-left corner.
+  double origin_y = 0;     ///< World y of the lower-left corner.
+  /// The real-valued column of world x.
+  double col_of(double x) const { return (x - origin_x) / resolution - 0.5; }
+  /// The real-valued row of world y (row 0 at the top).
+  double row_of(double y) const { return static_cast<double>(rows) - (y - origin_y) / resolution - 0.5; }
+  /// The world (x, y) of cell (row, col)'s centre, with no check.
+  WorldPoint centre(Index row, Index col) const {
+    return {origin_x + (static_cast<double>(col) + 0.5) * resolution,
+            origin_y + (static_cast<double>(rows - row) - 0.5) * resolution};
+  }
+  /// The cell holding world (x, y) (floor, as Costmap2D::worldToMap); off the grid when
+  /// the point is, with no check.
+  Cell cell_of(double x, double y) const {
+    return {rows - 1 - static_cast<Index>(std::floor((y - origin_y) / resolution)),
+            static_cast<Index>(std::floor((x - origin_x) / resolution))};
+  }
+};
+
 /// An occupancy grid with its placement in the world.
 class GridMap {
  public:
@@ -86,6 +112,8 @@ class GridMap {
   double origin_x() const { return origin_x_; }
   /// World y of the lower-left corner (the bottom row's first cell).
   double origin_y() const { return origin_y_; }
+  /// The grid's placement (and its conversion between world and cell coordinates).
+  GridFrame frame() const { return {rows(), cols(), resolution_, origin_x_, origin_y_}; }
   /// 1 where a cell is unknown (0/1), or empty when every cell is known.
   const OccupancyArray& unknown() const { return unknown_; }
 
@@ -103,6 +131,9 @@ class GridMap {
   /// World (x, y) of real-valued (row, col) cell coordinates, N x 2 (a cell's centre at integer coordinates); no bounds check.
   Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> cells_to_world(
       const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>& cells) const;
+  /// Real-valued (row, col) cell coordinates of world (x, y) points, N x 2 (the inverse of cells_to_world: a cell's centre at integer coordinates); no bounds check.
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> world_to_cells(
+      const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>& points) const;
   /// Cell containing a world point (floor, as Costmap2D::worldToMap); throws std::out_of_range off the grid, invalid_argument on NaN.
   Cell world_to_cell(const WorldPoint& point) const;
 

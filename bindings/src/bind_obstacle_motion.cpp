@@ -1,0 +1,102 @@
+#include "hapf/obstacle_motion.hpp"
+#include "shape_arrays.hpp"
+
+#include <string>
+
+namespace hapf::py_bind {
+namespace {
+
+MotionType motion_type(const std::string& name) {
+  if (name == "static") return MotionType::Static;
+  if (name == "linear") return MotionType::Linear;
+  if (name == "patrol") return MotionType::Patrol;
+  if (name == "random_walk") return MotionType::RandomWalk;
+  throw py::value_error("motion type must be static, linear, patrol or random_walk, got '" + name + "'");
+}
+
+// One obstacle from a dict of shape ("disc" or "rect"), size, position, velocity and motion.
+MovingObstacle to_obstacle(const py::handle& item) {
+  const py::dict d = py::reinterpret_borrow<py::dict>(item);
+  MovingObstacle o;
+  const std::string shape = d["shape"].cast<std::string>();
+  if (shape != "disc" && shape != "rect") throw py::value_error("shape must be disc or rect, got '" + shape + "'");
+  o.disc = shape == "disc";
+  if (o.disc) {
+    o.radius = d["radius"].cast<double>();
+  } else {
+    const auto size = to_floats(d["size"], "size", 2, "(width, height)");
+    o.width = size[0];
+    o.height = size[1];
+  }
+  const auto position = to_floats(d["position"], "position", 2, "(x, y)");
+  o.x = position[0];
+  o.y = position[1];
+  if (d.contains("velocity")) {
+    const auto v = to_floats(d["velocity"], "velocity", 2, "(vx, vy)");
+    o.vx = v[0];
+    o.vy = v[1];
+  }
+  o.type = motion_type(d["type"].cast<std::string>());
+  if (d.contains("speed")) o.speed = d["speed"].cast<double>();
+  if (d.contains("waypoints")) o.waypoints = to_points(d["waypoints"], "waypoints");
+  return o;
+}
+
+}  // namespace
+
+void bind_obstacle_motion(py::module_& m) {
+  py::class_<ObstacleMotion>(m, "ObstacleMotion",
+                             "The obstacles' true motion: static, linear, patrol and random walk, "
+                             "bouncing off the static map's walls (metres, m/s).")
+      .def(py::init([](const GridMap& grid, const py::handle& static_distance, const py::list& obstacles) {
+             const BorrowedField d = borrow_field(static_distance, "static_distance");
+             std::vector<MovingObstacle> list;
+             for (const py::handle& item : obstacles) list.push_back(to_obstacle(item));
+             return ObstacleMotion(grid, FieldArray(d.view()), std::move(list));
+           }),
+           py::arg("grid"), py::arg("static_distance"), py::arg("obstacles"),
+           "Over the GridMap and its distance transform (cells), the obstacles as dicts of shape "
+           "('disc' or 'rect'), radius or size (width, height), position, velocity, type "
+           "('static', 'linear', 'patrol', 'random_walk'), speed and waypoints.")
+      .def(
+          "step",
+          [](ObstacleMotion& motion, double dt, const py::handle& turns) {
+            const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+                as_ndarray(turns, "turns"));
+            if (!a || a.ndim() != 1) throw py::value_error("turns must be a 1-D array of radians");
+            const std::vector<double> t(a.data(), a.data() + a.shape(0));
+            py::gil_scoped_release release;
+            motion.step(dt, t);
+          },
+          py::arg("dt"), py::arg("turns"),
+          "One step of dt seconds; `turns` holds one heading change (radians) per random walk, "
+          "in their order (ValueError before anything moves when it does not).")
+      .def_property_readonly("random_walks", &ObstacleMotion::random_walks,
+                             "How many random walks there are (the turns a step takes).")
+      .def_property_readonly(
+          "positions",
+          [](const ObstacleMotion& motion) {
+            std::vector<Vec2> p;
+            for (const auto& o : motion.obstacles()) p.push_back({o.x, o.y});
+            return points_array(p);
+          },
+          "(N, 2) positions now, in the obstacles' order.")
+      .def_property_readonly(
+          "velocities",
+          [](const ObstacleMotion& motion) {
+            std::vector<Vec2> v;
+            for (const auto& o : motion.obstacles()) v.push_back({o.vx, o.vy});
+            return points_array(v);
+          },
+          "(N, 2) velocities now (patrols and static obstacles: 0).")
+      .def_property_readonly(
+          "legs",
+          [](const ObstacleMotion& motion) {
+            py::list legs;
+            for (const auto& o : motion.obstacles()) legs.append(o.leg);
+            return legs;
+          },
+          "Each patrol's next waypoint, counted from 0 (0 for the others).");
+}
+
+}  // namespace hapf::py_bind

@@ -1,0 +1,118 @@
+#include "hapf/scene.hpp"
+#include "shape_arrays.hpp"
+
+namespace hapf::py_bind {
+
+void bind_scene(py::module_& m) {
+  py::class_<Scene>(m, "Scene",
+                    "The simulator's truth: the static map and the obstacles' true shapes now, "
+                    "with the per-step geometry (clearances swept over a motion, lidar scans).")
+      .def(py::init<GridMap>(), py::arg("map"), "A scene over the GridMap (copied), with no shapes.")
+      .def(
+          "set_shapes",
+          [](Scene& s, const py::handle& discs, const py::handle& boxes) {
+            s.set_shapes(to_discs(discs), to_boxes(boxes));
+          },
+          py::arg("discs") = py::none(), py::arg("boxes") = py::none(),
+          "Replaces the shapes: discs (N, 3) of (x, y, radius) and boxes (M, 4) of (centre x, "
+          "centre y, width, height); all checked first.")
+      .def(
+          "set_shapes_from", [](Scene& s, const ObstacleMotion& motion) { s.set_shapes(motion); },
+          py::arg("motion"), "The shapes from where the ObstacleMotion's obstacles are now.")
+      .def_property_readonly(
+          "discs",
+          [](const Scene& s) {
+            py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(s.discs().size()), 3});
+            auto w = out.mutable_unchecked<2>();
+            for (size_t i = 0; i < s.discs().size(); ++i) {
+              const auto k = static_cast<py::ssize_t>(i);
+              w(k, 0) = s.discs()[i].x, w(k, 1) = s.discs()[i].y, w(k, 2) = s.discs()[i].radius;
+            }
+            return out;
+          },
+          "(N, 3) discs now.")
+      .def_property_readonly(
+          "boxes",
+          [](const Scene& s) {
+            py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(s.boxes().size()), 4});
+            auto w = out.mutable_unchecked<2>();
+            for (size_t i = 0; i < s.boxes().size(); ++i) {
+              const auto k = static_cast<py::ssize_t>(i);
+              const Box& b = s.boxes()[i];
+              w(k, 0) = b.x, w(k, 1) = b.y, w(k, 2) = b.width, w(k, 3) = b.height;
+            }
+            return out;
+          },
+          "(M, 4) boxes now.")
+      .def(
+          "clearance",
+          [](const Scene& s, const Footprint& f, const py::handle& pose, double reach) {
+            const Pose2 p = to_pose(pose);
+            py::gil_scoped_release release;
+            return s.clearance(f, p, reach);
+          },
+          py::arg("footprint"), py::arg("pose"), py::kw_only(), py::arg("reach") = 1.0,
+          "Signed clearance (metres) of the footprint at pose to every shape, occupied cell "
+          "(its square) and the map's edge: below 0 on overlap, exact below reach, else reach.")
+      .def(
+          "swept_clearance",
+          [](const Scene& s, const Footprint& f, const py::handle& pose, const py::handle& velocity,
+             double dt, double reach, double max_step) {
+            const Pose2 p = to_pose(pose);
+            const Twist2 v = to_twist(velocity);
+            py::gil_scoped_release release;
+            return s.swept_clearance(f, p, v, dt, reach, max_step);
+          },
+          py::arg("footprint"), py::arg("pose"), py::arg("velocity"), py::arg("dt"), py::kw_only(),
+          py::arg("reach"), py::arg("max_step"),
+          "The least clearance while the robot moves on the arc of (v, w) for dt from pose, the "
+          "shapes standing, checked where no point of the footprint moved more than max_step "
+          "metres since the last check (the end included, the start not).")
+      .def(
+          "shapes_swept_clearance",
+          [](const Scene& s, const Footprint& f, const py::handle& pose, const py::handle& discs_before,
+             const py::handle& boxes_before, double reach, double max_step) {
+            const Pose2 p = to_pose(pose);
+            const auto d = to_discs(discs_before, "discs_before");
+            const auto b = to_boxes(boxes_before, "boxes_before");
+            py::gil_scoped_release release;
+            return s.shapes_swept_clearance(f, p, d, b, reach, max_step);
+          },
+          py::arg("footprint"), py::arg("pose"), py::arg("discs_before"), py::arg("boxes_before"),
+          py::kw_only(), py::arg("reach"), py::arg("max_step"),
+          "The least clearance while the shapes move in straight lines from where they were "
+          "before to now, the robot standing at pose (sub-steps of at most max_step metres).")
+      .def(
+          "scan",
+          [](const Scene& s, const py::handle& sensor, const LidarParams& params) {
+            const Pose2 p = to_pose(sensor, "sensor");
+            std::vector<double> ranges;
+            {
+              py::gil_scoped_release release;
+              ranges = s.scan(p, params);
+            }
+            return doubles_array(ranges);
+          },
+          py::arg("sensor"), py::arg("params"),
+          "A lidar's ranges (float64 metres, REP 117) from the sensor pose over the map and the "
+          "shapes now.")
+      .def(
+          "scan_hits",
+          [](const Scene& s, const py::handle& sensor, const LidarParams& params) {
+            const Pose2 p = to_pose(sensor, "sensor");
+            std::vector<double> ranges;
+            std::vector<int> hits;
+            {
+              py::gil_scoped_release release;
+              ranges = s.scan(p, params, &hits);
+            }
+            py::array_t<std::int32_t> h(static_cast<py::ssize_t>(hits.size()));
+            std::copy(hits.begin(), hits.end(), h.mutable_data());
+            return py::make_tuple(doubles_array(ranges), h);
+          },
+          py::arg("sensor"), py::arg("params"),
+          "(ranges, hits): the scan, and for each beam the shape its range came from (disc i "
+          "as i, box j as the number of discs + j) or -1 (a cell, or nothing in range).");
+}
+
+}  // namespace hapf::py_bind
