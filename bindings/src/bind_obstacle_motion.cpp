@@ -11,7 +11,9 @@ MotionType motion_type(const std::string& name) {
   if (name == "linear") return MotionType::Linear;
   if (name == "patrol") return MotionType::Patrol;
   if (name == "random_walk") return MotionType::RandomWalk;
-  throw py::value_error("motion type must be static, linear, patrol or random_walk, got '" + name + "'");
+  if (name == "replay") return MotionType::Replay;
+  throw py::value_error("motion type must be static, linear, patrol, random_walk or replay, got '" + name +
+                        "'");
 }
 
 // One obstacle from a dict of shape ("disc" or "rect"), size, position, velocity and motion.
@@ -39,6 +41,13 @@ MovingObstacle to_obstacle(const py::handle& item) {
   o.type = motion_type(d["type"].cast<std::string>());
   if (d.contains("speed")) o.speed = d["speed"].cast<double>();
   if (d.contains("waypoints")) o.waypoints = to_points(d["waypoints"], "waypoints");
+  if (d.contains("track")) {
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+        as_ndarray(d["track"], "track"));
+    if (!a || a.ndim() != 2 || a.shape(1) != 3) throw py::value_error("track must be a (K, 3) array of (t, x, y)");
+    const auto r = a.unchecked<2>();
+    for (py::ssize_t k = 0; k < a.shape(0); ++k) o.track.push_back({r(k, 0), r(k, 1), r(k, 2)});
+  }
   return o;
 }
 
@@ -57,7 +66,8 @@ void bind_obstacle_motion(py::module_& m) {
            py::arg("grid"), py::arg("static_distance"), py::arg("obstacles"),
            "Over the GridMap and its distance transform (cells), the obstacles as dicts of shape "
            "('disc' or 'rect'), radius or size (width, height), position, velocity, type "
-           "('static', 'linear', 'patrol', 'random_walk'), speed and waypoints.")
+           "('static', 'linear', 'patrol', 'random_walk', 'replay'), speed, waypoints and a "
+           "replay's track ((K, 3) of t, x, y; seconds and metres).")
       .def(
           "step",
           [](ObstacleMotion& motion, double dt, const py::handle& turns) {
@@ -73,6 +83,16 @@ void bind_obstacle_motion(py::module_& m) {
           "in their order (ValueError before anything moves when it does not).")
       .def_property_readonly("random_walks", &ObstacleMotion::random_walks,
                              "How many random walks there are (the turns a step takes).")
+      .def_property_readonly("time", &ObstacleMotion::time, "Seconds since the start (the steps' dt summed).")
+      .def_property_readonly(
+          "present",
+          [](const ObstacleMotion& motion) {
+            py::array_t<bool> out(static_cast<py::ssize_t>(motion.obstacles().size()));
+            auto w = out.mutable_unchecked<1>();
+            for (size_t i = 0; i < motion.obstacles().size(); ++i) w(static_cast<py::ssize_t>(i)) = motion.obstacles()[i].present;
+            return out;
+          },
+          "(N,) bool: which obstacles are in the world now (a replay outside its track is not).")
       .def_property_readonly(
           "positions",
           [](const ObstacleMotion& motion) {

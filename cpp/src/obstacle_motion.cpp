@@ -25,7 +25,44 @@ ObstacleMotion::ObstacleMotion(const GridMap& grid, FieldArray static_distance,
       throw std::invalid_argument(at + ": a patrol needs two or more waypoints and a speed > 0");
     }
     if (o.type == MotionType::RandomWalk) ++random_walks_;
+    if (o.type == MotionType::Replay) {
+      if (o.track.empty()) throw std::invalid_argument(at + ": a replay needs a track of one or more samples");
+      for (size_t k = 0; k < o.track.size(); ++k) {
+        const TrackSample& q = o.track[k];
+        if (!std::isfinite(q.t) || !std::isfinite(q.x) || !std::isfinite(q.y)) {
+          throw std::invalid_argument(at + ": track sample " + std::to_string(k) + " is not finite");
+        }
+        if (k > 0 && !(q.t > o.track[k - 1].t)) {
+          throw std::invalid_argument(at + ": the track's times must increase (sample " + std::to_string(k) + ")");
+        }
+      }
+      replay_at(obstacles_[i], 0.0);
+    }
   }
+}
+
+void replay_at(MovingObstacle& o, double t) {
+  const std::vector<TrackSample>& track = o.track;
+  o.present = track.front().t <= t && t <= track.back().t;
+  // 1. The segment [k - 1, k] that holds t (the ends hold the first and last samples).
+  const auto after = std::upper_bound(track.begin(), track.end(), t,
+                                      [](double value, const TrackSample& q) { return value < q.t; });
+  if (after == track.begin() || after == track.end()) {
+    const TrackSample& end = after == track.begin() ? track.front() : track.back();
+    o.x = end.x;
+    o.y = end.y;
+    o.vx = o.vy = 0.0;
+    return;
+  }
+  // 2. Linear interpolation along it; its slope is the velocity.
+  const TrackSample& a = *(after - 1);
+  const TrackSample& b = *after;
+  const double span = b.t - a.t;
+  const double u = (t - a.t) / span;
+  o.x = a.x + u * (b.x - a.x);
+  o.y = a.y + u * (b.y - a.y);
+  o.vx = (b.x - a.x) / span;
+  o.vy = (b.y - a.y) / span;
 }
 
 bool ObstacleMotion::blocked(const MovingObstacle& o, double x, double y) const {
@@ -50,9 +87,13 @@ void ObstacleMotion::step(double dt, const std::vector<double>& turns) {
                                 std::to_string(random_walks_) + " random walks");
   }
   size_t next_turn = 0;
+  time_ += dt;
   for (MovingObstacle& o : obstacles_) {
     switch (o.type) {
       case MotionType::Static:
+        continue;
+      case MotionType::Replay:
+        replay_at(o, time_);
         continue;
       case MotionType::Patrol: {
         const Vec2 target = o.waypoints[static_cast<size_t>(o.leg) % o.waypoints.size()];
@@ -99,6 +140,7 @@ void ObstacleMotion::shapes(std::vector<Disc>& discs, std::vector<Box>& boxes) c
   discs.clear();
   boxes.clear();
   for (const MovingObstacle& o : obstacles_) {
+    if (!o.present) continue;
     if (o.disc) discs.push_back({o.x, o.y, o.radius});
     else boxes.push_back({o.x, o.y, o.width, o.height});
   }

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from hapf.maps import load_map, load_scenarios, save_map
 from hapf.planning import Plan, plan
+from hapf.worlds import WorldMap, WorldShapes, load_world
 from hapf_cpp import (
     NAV2_INSCRIBED_COST,
     NAV2_LETHAL_COST,
@@ -129,6 +130,8 @@ __all__ = [
     "Scene",
     "SmoothParams",
     "SmoothResult",
+    "WorldMap",
+    "WorldShapes",
     "clip_to_window",
     "compute_fields",
     "configuration_space",
@@ -145,6 +148,7 @@ __all__ = [
     "lidar_scan",
     "load_map",
     "load_scenarios",
+    "load_world",
     "local_collision",
     "nav2_inflation",
     "paper_map",

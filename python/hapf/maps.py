@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 import hapf_cpp
-from hapf import movingai, ros_maps
+from hapf import movingai, ros_maps, worlds
 from hapf.builtin_maps import BUILTIN_NAMES, builtin_map
 from hapf.files import atomic_write
 from hapf.trap_maps import trap_map, trap_suite
@@ -50,6 +50,8 @@ def load_map(
     - ``.png``, ``.pgm`` and other images: dark is obstacle, a pixel below ``threshold`` * 255.
     - ``.map``: MovingAI grid; cells outside ``passable`` are obstacles.
     - ``.npy``: a 2-D bool or integer array, nonzero = obstacle.
+    - ``.world``/``.world.gz``: a Gazebo SDF world, by :func:`hapf.load_world` at its
+      defaults (0.05 m cells), the exact shapes kept on the map.
 
     A malformed file raises ValueError naming the file and the problem.
     """
@@ -58,6 +60,8 @@ def load_map(
         return ros_maps.read_bag_map(path, topic, unknown=unknown)
     if not path.is_file():
         raise ValueError(f"{path}: no such map file")
+    if worlds.is_world(path):
+        return worlds.load_world(path)
     suffix = path.suffix.lower()
     if suffix in (".yaml", ".yml"):
         return _load_ros(path, unknown)
@@ -69,7 +73,8 @@ def load_map(
         return hapf_cpp.GridMap(movingai.read_map(path, passable=passable))
     if suffix == ".npy":
         return hapf_cpp.GridMap(_read_npy(path))
-    raise ValueError(f"{path}: unknown map format {suffix!r} (use .yaml, an image, .map or .npy)")
+    raise ValueError(f"{path}: unknown map format {suffix!r} "
+                     "(use .yaml, an image, .map, .npy or a Gazebo .world)")
 
 
 def load_costmap(path: str | os.PathLike[str]) -> np.ndarray:

@@ -80,6 +80,53 @@ TEST(ObstacleMotion, PatrolsLinearMotionAndBounces) {
   EXPECT_THROW(motion.step(0.1, {0.3}), std::invalid_argument);  // no random walk takes a turn
 }
 
+TEST(ObstacleMotion, AReplayIsInterpolatedAndPresentOnlyWithinItsTrack) {
+  const GridMap grid(OccupancyArray::Zero(10, 20), 0.1);
+  MovingObstacle ped;
+  ped.type = MotionType::Replay;
+  ped.radius = 0.3;
+  // Appears at t = 0.2 s at (0, 0), walks to (1, 2) by t = 0.6 s, then to (1, 0) by 1.0 s.
+  ped.track = {{0.2, 0.0, 0.0}, {0.6, 1.0, 2.0}, {1.0, 1.0, 0.0}};
+  MovingObstacle wall;  // static, always there
+  wall.radius = 0.1;
+  ObstacleMotion motion(grid, FieldArray::Constant(10, 20, 100.0), {ped, wall});
+  std::vector<Disc> discs;
+  std::vector<Box> boxes;
+  // Before its first sample it is absent, waiting where it will appear.
+  EXPECT_FALSE(motion.obstacles()[0].present);
+  EXPECT_DOUBLE_EQ(motion.obstacles()[0].x, 0.0);
+  motion.shapes(discs, boxes);
+  ASSERT_EQ(discs.size(), 1U);
+  EXPECT_DOUBLE_EQ(discs[0].radius, 0.1);
+  const double expected[][3] = {{0.2, 0.0, 0.0}, {0.4, 0.5, 1.0}, {0.6, 1.0, 2.0}, {0.8, 1.0, 1.0}, {1.0, 1.0, 0.0}};
+  for (const auto& [t, x, y] : expected) {
+    motion.step(0.2, {});
+    ASSERT_NEAR(motion.time(), t, 1e-12);
+    EXPECT_TRUE(motion.obstacles()[0].present) << t;
+    EXPECT_NEAR(motion.obstacles()[0].x, x, 1e-9) << t;
+    EXPECT_NEAR(motion.obstacles()[0].y, y, 1e-9) << t;
+  }
+  // The last segment's velocity: (0, -2) / 0.4 s.
+  EXPECT_NEAR(motion.obstacles()[0].vy, -5.0, 1e-9);
+  motion.shapes(discs, boxes);
+  EXPECT_EQ(discs.size(), 2U);
+  // After its last sample it has left: no shape, no speed, where it left.
+  motion.step(0.2, {});
+  EXPECT_FALSE(motion.obstacles()[0].present);
+  EXPECT_DOUBLE_EQ(motion.obstacles()[0].vy, 0.0);
+  EXPECT_DOUBLE_EQ(motion.obstacles()[0].x, 1.0);
+  motion.shapes(discs, boxes);
+  EXPECT_EQ(discs.size(), 1U);
+  // Bad tracks are refused by name.
+  MovingObstacle bad = ped;
+  bad.track = {{0.5, 0.0, 0.0}, {0.5, 1.0, 0.0}};
+  EXPECT_THROW(ObstacleMotion(grid, FieldArray::Constant(10, 20, 100.0), {bad}), std::invalid_argument);
+  bad.track.clear();
+  EXPECT_THROW(ObstacleMotion(grid, FieldArray::Constant(10, 20, 100.0), {bad}), std::invalid_argument);
+  bad.track = {{0.0, std::nan(""), 0.0}};
+  EXPECT_THROW(ObstacleMotion(grid, FieldArray::Constant(10, 20, 100.0), {bad}), std::invalid_argument);
+}
+
 TEST(ConfigurationSpace, FollowsTheThresholdInABox) {
   FieldArray d(3, 4);
   d << 0, 1, 2, 3, 1, 1.5, 2.5, 3.5, 2, 2.2, 3, 4;

@@ -60,6 +60,31 @@ def test_params_are_nav2s_defaults_and_round_trip():
     assert eval(repr(p), {"MppiParams": hapf_cpp.MppiParams}) == p
 
 
+def test_mppi_is_sized_to_the_robot_from_the_speed_nav2_tuned_it_for():
+    from hapf.sim.local_planners import MppiPlanner, mppi_params_for
+
+    nav2 = hapf_cpp.MppiParams(seed=7)
+    # At or below Nav2's 0.5 m/s (a TurtleBot3 at 0.22 m/s) it is Nav2's defaults.
+    assert mppi_params_for(0.22, seed=7) == nav2
+    assert mppi_params_for(0.5, seed=7) == nav2
+    # A Jackal at 1 m/s: the pruned plan and the speed noise twice Nav2's.
+    fast = mppi_params_for(1.0, seed=7)
+    assert (fast.prune_distance, fast.vx_std) == (3.4, 0.4)
+    assert fast.seed == 7 and (fast.batch_size, fast.wz_std) == (2000, 0.4)
+    for bad in (0.0, -1.0, math.nan, math.inf):
+        with pytest.raises(ValueError, match="max_speed"):
+            mppi_params_for(bad)
+    # In the simulator, the Jackal of a shipped scenario (held to 1 m/s) gets the sized ones.
+    scenario = sim.load_scenario(SCENARIOS / "jackal_crowd_crossing.yaml", seed=7)
+    simulation = sim.Simulation(scenario, "navfn+mppi")
+    for _ in range(3):
+        simulation.step()
+    assert simulation.controller.local.planner.params == mppi_params_for(1.0, seed=7)
+    # Parameters given by the caller are used as they are.
+    given = hapf_cpp.MppiParams(batch_size=50)
+    assert MppiPlanner(seed=7, params=given).planner.params == given
+
+
 def test_a_bad_problem_gets_a_value_error():
     grid, d = _world()
     fp = hapf_cpp.Footprint.disc(0.105)

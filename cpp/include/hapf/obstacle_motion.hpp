@@ -1,5 +1,5 @@
 // The obstacles' true motion in the simulator: static, linear, patrol and random walk,
-// bouncing off the static map's walls.
+// bouncing off the static map's walls, and replay of a recorded track.
 //
 // A linear or random-walking obstacle tries its velocity, then the velocity mirrored in
 // x, in y, and in both, and takes the first whose next position is not blocked. Blocked
@@ -17,7 +17,14 @@
 namespace hapf {
 
 /// How an obstacle moves.
-enum class MotionType : std::uint8_t { Static, Linear, Patrol, RandomWalk };
+enum class MotionType : std::uint8_t { Static, Linear, Patrol, RandomWalk, Replay };
+
+/// A sample of a recorded track: where the obstacle was at time t (seconds, metres).
+struct TrackSample {
+  double t = 0.0;  ///< Seconds from the episode's start.
+  double x = 0.0;  ///< Metres.
+  double y = 0.0;  ///< Metres.
+};
 
 /// One obstacle: its shape (a disc of `radius`, or a box of width x height), where it is,
 /// how it moves. Metres and m/s.
@@ -34,6 +41,12 @@ struct MovingObstacle {
   double speed = 0.0;      ///< A patrol's (and a random walk's) speed.
   std::vector<Vec2> waypoints;  ///< A patrol's waypoints (two or more).
   std::int64_t leg = 0;    ///< A patrol's next waypoint, counted from 0 (modulo their number).
+  /// A replay's track, its times strictly increasing. It is replayed through walls: a
+  /// recording is the truth.
+  std::vector<TrackSample> track;
+  /// False while a replay is before its first sample or after its last: it is not in the
+  /// world (it has no shape), and stands where it will appear or where it left.
+  bool present = true;
 };
 
 /// Every obstacle of a scenario, moved one step at a time over a static map.
@@ -51,7 +64,10 @@ class ObstacleMotion {
   const std::vector<MovingObstacle>& obstacles() const { return obstacles_; }
   /// How many random walks there are (the turns a step takes).
   Index random_walks() const { return random_walks_; }
-  /// The true shapes now: the discs, and the boxes, each in the obstacles' order.
+  /// Seconds since the start: the sum of the steps' dt.
+  double time() const { return time_; }
+  /// The true shapes now of the obstacles present: the discs, and the boxes, each in the
+  /// obstacles' order.
   void shapes(std::vector<Disc>& discs, std::vector<Box>& boxes) const;
   /// True when an obstacle's shape at (x, y) would reach a wall or leave the map.
   bool blocked(const MovingObstacle& o, double x, double y) const;
@@ -61,6 +77,11 @@ class ObstacleMotion {
   FieldArray distance_;
   std::vector<MovingObstacle> obstacles_;
   Index random_walks_ = 0;
+  double time_ = 0.0;
 };
+
+/// Where a replay is at time t: its track linearly interpolated, held at the ends; its
+/// velocity (the segment's, 0 outside the track), and whether t lies within the track.
+void replay_at(MovingObstacle& o, double t);
 
 }  // namespace hapf

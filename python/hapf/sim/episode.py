@@ -88,23 +88,31 @@ class Episode:
 @dataclass(eq=False)
 class ObstacleTrack:
     """The obstacles over an episode: their shapes, and after each step their positions
-    (N, 2) and in-map flags; kept as arrays and made into rows only when read."""
+    (N, 2), in-map flags and presence; kept as arrays and made into rows only when read."""
 
     shapes: list[tuple[str, float | None, float | None, float | None]]
     positions: list[np.ndarray] = field(default_factory=list)
     in_map: list[list[bool]] = field(default_factory=list)
+    present: list[np.ndarray] = field(default_factory=list)
     rows: list[dict[str, Any]] | None = None
 
-    def record(self, positions: np.ndarray, in_map: list[bool]) -> None:
-        """The state after a step (step 0 first)."""
+    def record(self, positions: np.ndarray, in_map: list[bool],
+               present: np.ndarray | None = None) -> None:
+        """The state after a step (step 0 first); ``present`` (default: all) says which
+        obstacles are in the world."""
         self.positions.append(positions)
         self.in_map.append(list(in_map))
+        self.present.append(np.ones(len(positions), bool) if present is None
+                            else np.asarray(present, bool).copy())
 
     def make_rows(self) -> list[dict[str, Any]]:
-        """The rows of obstacles.csv."""
+        """The rows of obstacles.csv: each obstacle present at each step."""
         rows = []
-        for step, (xy, flags) in enumerate(zip(self.positions, self.in_map)):
+        for step, (xy, flags, here) in enumerate(zip(self.positions, self.in_map,
+                                                     self.present)):
             for i, (shape, radius, width, height) in enumerate(self.shapes):
+                if not here[i]:
+                    continue
                 rows.append({"step": step, "id": i, "shape": shape, "x": float(xy[i, 0]),
                              "y": float(xy[i, 1]), "radius": radius, "width": width,
                              "height": height, "in_map": int(flags[i])})
@@ -115,6 +123,7 @@ class ObstacleTrack:
             return NotImplemented
         return (self.shapes == other.shapes and self.in_map == other.in_map
                 and all(np.array_equal(a, b) for a, b in zip(self.positions, other.positions))
+                and all(np.array_equal(a, b) for a, b in zip(self.present, other.present))
                 and len(self.positions) == len(other.positions))
 
 
@@ -167,7 +176,7 @@ class Simulation:
                                     if o.spec.shape == "disc" else
                                     (o.spec.shape, None, *o.spec.size)
                                     for o in world.obstacles])
-        self.track.record(world.positions, self.belief.in_map)
+        self.track.record(world.positions, self.belief.in_map, world.present)
         self.history = [self.robot.position]
         self.min_clearance = math.inf
         self.in_danger = 0.0
@@ -223,8 +232,7 @@ class Simulation:
         step = self.step_index
         t_step = time.perf_counter()
         # 1. The obstacles move; each one's motion against the standing robot.
-        discs_before, boxes_before = world.shapes()
-        world.move_obstacles()
+        discs_before, boxes_before = world.move_obstacles()
         clearance = world.scene.shapes_swept_clearance(robot.footprint, robot.pose,
                                                        discs_before, boxes_before,
                                                        reach=self.reach, max_step=self.max_step)
@@ -253,7 +261,7 @@ class Simulation:
         self.steps.append({"step": step, "t": step * dt, "x": x, "y": y, "yaw": yaw, "v": v,
                            "w": w, "clearance": clearance,
                            "replanned": (controller.replans - replans) if controller else 0})
-        self.track.record(world.positions, self.belief.in_map)
+        self.track.record(world.positions, self.belief.in_map, world.present)
         if self.record_plans:
             self._record_plans(self.scan)
         history = self.history

@@ -176,6 +176,8 @@ class NavigationEnv(gymnasium.Env):
         ax.imshow(np.asarray(grid.occupancy), cmap="gray_r", origin="upper", vmin=0, vmax=1.5,
                   extent=(ox, ox + cols * res, oy, oy + rows * res))
         for o in sim.world.obstacles:
+            if not sim.world.present[o.index]:
+                continue
             p = o.position
             ax.add_patch(Circle(tuple(p), o.spec.radius, color="tab:orange")
                          if o.spec.shape == "disc" else

@@ -3,7 +3,8 @@ runs them: each turns the robot's state, its belief and the global plan into (v,
 
 - ``dwa``: the Dynamic Window Approach as DWB runs it (:class:`hapf_cpp.Dwa`);
 - ``mppi``: Model Predictive Path Integral control as Nav2's MPPI runs it
-  (:class:`hapf_cpp.Mppi`), seeded by the scenario's seed;
+  (:class:`hapf_cpp.Mppi`), seeded by the scenario's seed, sized to the robot's top speed
+  (:func:`mppi_params_for`);
 - ``rpp``: Regulated Pure Pursuit (:func:`hapf_cpp.rpp_compute`).
 
 All three run in the C++ core on the belief's distance field (the costmap built from the
@@ -14,6 +15,7 @@ declarations' (:class:`hapf_cpp.DwaParams`, :class:`hapf_cpp.MppiParams`,
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -83,16 +85,55 @@ class DwaPlanner(_StatefulPlanner):
     params_type = hapf_cpp.DwaParams
 
 
+#: m/s: the top speed Nav2's MPPI defaults are tuned for (its ``vx_max`` default).
+NAV2_MPPI_VX_MAX = 0.5
+
+
+def mppi_params_for(max_speed: float, seed: int = 0) -> hapf_cpp.MppiParams:
+    """Nav2's MPPI defaults for a robot whose top speed is ``max_speed`` (m/s), the noise
+    drawn from ``seed``.
+
+    ``prune_distance`` and ``vx_std`` scale with the top speed from the 0.5 m/s they were
+    tuned for, and never fall below Nav2's values. Why: Nav2's tuning guide sizes the
+    pruned plan "in proportion to your maximum velocity and prediction horizon", and asks
+    for wider velocity sampling the faster the robot goes. At 1 m/s, 1.7 m of plan ends
+    before the 2.8 s horizon does, and the path-follow critic then holds a Jackal near
+    half its speed, where crossing walkers catch it.
+    """
+    if not math.isfinite(max_speed) or max_speed <= 0.0:
+        raise ValueError(f"max_speed must be finite and positive, got {max_speed}")
+    defaults = hapf_cpp.MppiParams()
+    scale = max(1.0, max_speed / NAV2_MPPI_VX_MAX)
+    return hapf_cpp.MppiParams(seed=seed, prune_distance=defaults.prune_distance * scale,
+                               vx_std=defaults.vx_std * scale)
+
+
 class MppiPlanner(_StatefulPlanner):
-    """MPPI with Nav2's defaults (2000 samples of 56 steps of 0.05 s), seeded."""
+    """MPPI with Nav2's defaults (2000 samples of 56 steps of 0.05 s), seeded, the pruned
+    plan and the speed sampling scaled to the robot's top speed."""
 
     name = "mppi"
     make = hapf_cpp.Mppi
     params_type = hapf_cpp.MppiParams
 
+    def __init__(self, seed: int = 0, params: object | None = None) -> None:
+        super().__init__(seed, params)
+        self._given = params is not None
+        self._sized_for: float | None = None
+
     def default_params(self, seed: int) -> object:
-        """Nav2's defaults, the noise drawn from the episode's seed."""
+        """Nav2's defaults, the noise drawn from the episode's seed (sized to the robot at
+        the first step)."""
         return hapf_cpp.MppiParams(seed=seed)
+
+    def compute(self, belief: RobotMap, robot: RobotSpec, limits: hapf_cpp.DiffDriveLimits,
+                state: tuple[float, ...], path: np.ndarray, goal: tuple[float, float],
+                dt: float) -> hapf_cpp.LocalPlan:
+        """See :meth:`LocalPlanner.compute`."""
+        if not self._given and self._sized_for != limits.max_speed:
+            self.planner = hapf_cpp.Mppi(mppi_params_for(limits.max_speed, self.seed))
+            self._sized_for = limits.max_speed
+        return super().compute(belief, robot, limits, state, path, goal, dt)
 
 
 class RppPlanner(LocalPlanner):

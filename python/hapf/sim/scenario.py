@@ -17,6 +17,7 @@ The format (YAML; world coordinates in metres in the map's ROS frame)::
         radius: 4             # discs; rects take size: [width, height]
         motion: {type: linear, velocity: [0, 3]}      # or static
         # {type: patrol, waypoints: [[x, y], ...], speed: 2}
+        # {type: replay, track: [[t, x, y], ...]}  (present from its first sample to its last)
         # {type: random_walk, speed: 2}
         hidden: false         # true: in the world, not in the robot's first map
 
@@ -62,11 +63,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 import hapf_cpp
 
 Point = tuple[float, float]
 
-MOTIONS = ("static", "linear", "patrol", "random_walk")
+MOTIONS = ("static", "linear", "patrol", "random_walk", "replay")
 SHAPES = ("disc", "rect")
 MODELS = ("holonomic", "diff_drive")
 SENSORS = ("range", "lidar")
@@ -111,6 +114,10 @@ class Motion:
     velocity: Point = (0.0, 0.0)
     waypoints: tuple[Point, ...] = ()
     speed: float = 0.0
+    #: A replay's recorded track: (t, x, y) samples, seconds from the episode's start and
+    #: metres, the times increasing; linearly interpolated, present from the first sample
+    #: to the last.
+    track: tuple[tuple[float, float, float], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -241,7 +248,7 @@ def _known(data: Mapping[str, Any], allowed: tuple[str, ...], where: str) -> Non
 
 def _motion(value: Any, where: str) -> Motion:
     data = _mapping(value, where)
-    _known(data, ("type", "velocity", "waypoints", "speed"), where)
+    _known(data, ("type", "velocity", "waypoints", "speed", "track"), where)
     kind = data.get("type", "static")
     if kind not in MOTIONS:
         raise ValueError(f"{where}.type: must be one of {', '.join(MOTIONS)}, got {kind!r}")
@@ -258,7 +265,26 @@ def _motion(value: Any, where: str) -> Motion:
                       speed=_number(data.get("speed"), f"{where}.speed", positive=True))
     if kind == "random_walk":
         return Motion(kind, speed=_number(data.get("speed"), f"{where}.speed", positive=True))
+    if kind == "replay":
+        return Motion(kind, track=_track(data.get("track"), f"{where}.track"))
     return Motion("static")
+
+
+def _track(value: Any, where: str) -> tuple[tuple[float, float, float], ...]:
+    """A replay's [[t, x, y], ...], checked: finite numbers, the times increasing."""
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    if not isinstance(value, (list, tuple)) or not value:
+        raise ValueError(f"{where}: a replay needs a track of one or more [t, x, y] samples")
+    out = []
+    for i, sample in enumerate(value):
+        if not isinstance(sample, (list, tuple)) or len(sample) != 3:
+            raise ValueError(f"{where}[{i}]: expected [t, x, y], got {sample!r}")
+        t, x, y = (_number(v, f"{where}[{i}]") for v in sample)
+        if out and not t > out[-1][0]:
+            raise ValueError(f"{where}[{i}]: the times must increase ({t} after {out[-1][0]})")
+        out.append((t, x, y))
+    return tuple(out)
 
 
 def _obstacle(value: Any, where: str) -> ObstacleSpec:
@@ -267,11 +293,13 @@ def _obstacle(value: Any, where: str) -> ObstacleSpec:
     shape = data.get("shape")
     if shape not in SHAPES:
         raise ValueError(f"{where}.shape: must be disc or rect, got {shape!r}")
-    position = _point(data.get("position"), f"{where}.position")
     hidden = data.get("hidden", False)
     if not isinstance(hidden, bool):
         raise ValueError(f"{where}.hidden: expected true or false, got {hidden!r}")
     motion = _motion(data.get("motion", {"type": "static"}), f"{where}.motion")
+    # A replay starts at its first sample unless a position is given.
+    position = _point(data["position"], f"{where}.position") if "position" in data or \
+        motion.type != "replay" else (motion.track[0][1], motion.track[0][2])
     if shape == "disc":
         if "size" in data:
             raise ValueError(f"{where}.size: a disc takes a radius, not a size")

@@ -52,7 +52,7 @@ class RangeSensor:
         """The obstacles within range of ``position``, each with its truth."""
         return [Detection(i, o.spec, o.position.copy(), o.speed)
                 for i, o in enumerate(world.obstacles)
-                if self.distance(o.spec, o.position, position) <= self.range]
+                if world.present[i] and self.distance(o.spec, o.position, position) <= self.range]
 
 
 class Lidar:
@@ -80,7 +80,8 @@ class Lidar:
         if self.spec.noise_std > 0:
             self.params.seed = (self.seed * 1_000_003 + step) % (2 ** 62)
         ranges, hits = world.scene.scan_hits(self.sensor_pose(pose), self.params)
-        return ranges, world.shape_owner[np.unique(hits[hits >= 0])]
+        owners = world.shape_owner[np.unique(hits[hits >= 0])]
+        return ranges, owners[owners >= 0]
 
     def points(self, pose: tuple[float, float, float], ranges: np.ndarray) -> np.ndarray:
         """The (x, y) of the finite hits of a scan taken at ``pose``."""

@@ -14,6 +14,7 @@ import numpy as np
 
 import hapf_cpp
 from hapf.sim.scenario import ObstacleSpec, Scenario
+from hapf.worlds import WorldShapes, rasterise_shapes
 
 
 class ObstacleState:
@@ -41,7 +42,8 @@ class ObstacleState:
     def speed(self) -> float:
         """How fast it moves, m/s."""
         m = self.spec.motion
-        return float(np.linalg.norm(self.velocity)) if m.type in ("linear", "random_walk") \
+        return float(np.linalg.norm(self.velocity)) \
+            if m.type in ("linear", "random_walk", "replay") \
             else m.speed
 
 
@@ -66,32 +68,83 @@ class World:
             shape = {"radius": spec.radius} if spec.shape == "disc" else {"size": spec.size}
             specs.append({"shape": spec.shape, **shape, "position": spec.position,
                           "velocity": v, "type": spec.motion.type, "speed": spec.motion.speed,
-                          "waypoints": np.asarray(spec.motion.waypoints, float).reshape(-1, 2)})
+                          "waypoints": np.asarray(spec.motion.waypoints, float).reshape(-1, 2),
+                          "track": np.asarray(spec.motion.track, float).reshape(-1, 3)})
         #: The obstacles' motion, in the C++ core.
         self.motion = hapf_cpp.ObstacleMotion(grid, self.static_distance, specs)
         self.positions = self.motion.positions
         self.velocities = self.motion.velocities
         self.obstacles = [ObstacleState(spec, self, i) for i, spec in enumerate(scenario.obstacles)]
-        #: The obstacle of each of the scene's shapes: the discs, then the boxes.
-        kinds = [spec.shape for spec in scenario.obstacles]
-        self.shape_owner = np.array([i for i, k in enumerate(kinds) if k == "disc"]
-                                    + [i for i, k in enumerate(kinds) if k == "rect"], dtype=int)
+        # A Gazebo world's map keeps its exact shapes: the truth collides and scans
+        # against them, and against cells only for a box turned off the grid's axes (the
+        # scene's boxes are axis-aligned), whose cells cover it.
+        self.static_discs, self.static_boxes, truth = _static_shapes(grid)
+        #: The cells the truth collides and scans against (the map's own, but for a world).
+        self.truth_grid = truth
+        kinds = np.array([spec.shape for spec in scenario.obstacles], dtype=object)
+        self._disc_obstacles = np.flatnonzero(kinds == "disc")
+        self._box_obstacles = np.flatnonzero(kinds == "rect")
         self._no_turns = np.zeros(0)
-        self.scene = hapf_cpp.Scene(grid)
+        self.scene = hapf_cpp.Scene(truth)
+        #: Which obstacles are in the world now (a replay is only within its track).
+        self.present = self.motion.present
+        self._set_scene()
+
+    def _set_scene(self) -> None:
+        """The scene's shapes from the obstacles present now, then the static shapes; and
+        :attr:`shape_owner`, the obstacle of each of the scene's shapes (-1: static)."""
         self.scene.set_shapes_from(self.motion)
+        discs = self._disc_obstacles[self.present[self._disc_obstacles]]
+        boxes = self._box_obstacles[self.present[self._box_obstacles]]
+        self.shape_owner = np.concatenate([discs, -np.ones(len(self.static_discs), int), boxes,
+                                           -np.ones(len(self.static_boxes), int)]).astype(int)
+        if len(self.static_discs) or len(self.static_boxes):
+            self.scene.set_shapes(np.vstack([self.scene.discs, self.static_discs]),
+                                  np.vstack([self.scene.boxes, self.static_boxes]))
 
     def shapes(self) -> tuple[np.ndarray, np.ndarray]:
         """The true shapes now: discs (N, 3) of (x, y, radius) and boxes (M, 4) of
-        (centre x, centre y, width, height), each in the order of the scenario's obstacles."""
+        (centre x, centre y, width, height), each in the order of the scenario's obstacles,
+        then a world map's static shapes."""
         return self.scene.discs, self.scene.boxes
 
-    def move_obstacles(self) -> None:
+    def move_obstacles(self) -> tuple[np.ndarray, np.ndarray]:
         """One step of every obstacle's motion (:class:`hapf_cpp.ObstacleMotion`); a random
-        walk's heading turns by a draw of about a radian a second."""
+        walk's heading turns by a draw of about a radian a second.
+
+        Returns the scene's shapes as they were before the step, in the order and number
+        of the shapes now (:meth:`shapes`): an obstacle that has just appeared stands
+        where it appeared, so that the motion swept is each shape's own."""
         dt = self.scenario.dt
         walks = self.motion.random_walks
         turns = self.rng.normal(0.0, math.sqrt(dt), size=walks) if walks else self._no_turns
+        before, was_present = self.positions, self.present
         self.motion.step(dt, turns)
         self.positions = self.motion.positions
         self.velocities = self.motion.velocities
-        self.scene.set_shapes_from(self.motion)
+        self.present = self.motion.present
+        self._set_scene()
+        discs, boxes = self.shapes()
+        discs_before, boxes_before = discs.copy(), boxes.copy()
+        moving_discs = int(self.present[self._disc_obstacles].sum())
+        for k, i in enumerate(self.shape_owner[:moving_discs]):
+            if was_present[i]:
+                discs_before[k, :2] = before[i]
+        first_box = moving_discs + len(self.static_discs)
+        for k, i in enumerate(self.shape_owner[first_box:first_box + len(boxes)
+                                               - len(self.static_boxes)]):
+            if was_present[i]:
+                boxes_before[k, :2] = before[i]
+        return discs_before, boxes_before
+
+
+def _static_shapes(grid: hapf_cpp.GridMap) -> tuple[np.ndarray, np.ndarray, hapf_cpp.GridMap]:
+    """A world map's static discs (N, 3) and axis-aligned boxes (M, 4), and the grid the
+    truth keeps (the cells of its other boxes only); for any other map, none and itself."""
+    shapes = getattr(grid, "shapes", None)
+    if not isinstance(shapes, WorldShapes):
+        return np.zeros((0, 3)), np.zeros((0, 4)), grid
+    rows, cols = grid.shape
+    cells = rasterise_shapes(shapes.turned_boxes(), rows, cols, grid.resolution, grid.origin)
+    truth = hapf_cpp.GridMap(cells, resolution=grid.resolution, origin=grid.origin)
+    return shapes.discs.copy(), shapes.axis_aligned_boxes(), truth
