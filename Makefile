@@ -57,6 +57,8 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_sim.py
 	$(BIN)/python benchmarks/bench_robot.py
 	$(BIN)/python benchmarks/bench_local.py
+	$(BIN)/python benchmarks/bench_barn.py
+	$(BIN)/python benchmarks/bench_crowds.py
 	$(BIN)/python benchmarks/bench_host.py
 	$(BIN)/python benchmarks/bench_threads.py
 	$(BIN)/python benchmarks/bench_passes.py

@@ -12,8 +12,9 @@ MotionType motion_type(const std::string& name) {
   if (name == "patrol") return MotionType::Patrol;
   if (name == "random_walk") return MotionType::RandomWalk;
   if (name == "replay") return MotionType::Replay;
-  throw py::value_error("motion type must be static, linear, patrol, random_walk or replay, got '" + name +
-                        "'");
+  if (name == "scripted") return MotionType::Scripted;
+  throw py::value_error("motion type must be static, linear, patrol, random_walk, replay or scripted, got '" +
+                        name + "'");
 }
 
 // One obstacle from a dict of shape ("disc" or "rect"), size, position, velocity and motion.
@@ -48,6 +49,7 @@ MovingObstacle to_obstacle(const py::handle& item) {
     const auto r = a.unchecked<2>();
     for (py::ssize_t k = 0; k < a.shape(0); ++k) o.track.push_back({r(k, 0), r(k, 1), r(k, 2)});
   }
+  if (d.contains("present")) o.present = d["present"].cast<bool>();
   return o;
 }
 
@@ -66,8 +68,9 @@ void bind_obstacle_motion(py::module_& m) {
            py::arg("grid"), py::arg("static_distance"), py::arg("obstacles"),
            "Over the GridMap and its distance transform (cells), the obstacles as dicts of shape "
            "('disc' or 'rect'), radius or size (width, height), position, velocity, type "
-           "('static', 'linear', 'patrol', 'random_walk', 'replay'), speed, waypoints and a "
-           "replay's track ((K, 3) of t, x, y; seconds and metres).")
+           "('static', 'linear', 'patrol', 'random_walk', 'replay', 'scripted'), speed, waypoints, "
+           "a replay's track ((K, 3) of t, x, y; seconds and metres) and present (a scripted "
+           "obstacle's, at the start).")
       .def(
           "step",
           [](ObstacleMotion& motion, double dt, const py::handle& turns) {
@@ -84,6 +87,11 @@ void bind_obstacle_motion(py::module_& m) {
       .def_property_readonly("random_walks", &ObstacleMotion::random_walks,
                              "How many random walks there are (the turns a step takes).")
       .def_property_readonly("time", &ObstacleMotion::time, "Seconds since the start (the steps' dt summed).")
+      .def("set_scripted", &ObstacleMotion::set_scripted, py::arg("index"), py::arg("x"), py::arg("y"),
+           py::arg("vx"), py::arg("vy"), py::arg("present"),
+           "Moves a scripted obstacle (its motion computed by the caller, as a crowd simulator's "
+           "agents): position, velocity (metres, m/s) and presence. IndexError for a bad index, "
+           "ValueError for one not scripted or a non-finite state.")
       .def_property_readonly(
           "present",
           [](const ObstacleMotion& motion) {

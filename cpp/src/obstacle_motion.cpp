@@ -43,7 +43,10 @@ ObstacleMotion::ObstacleMotion(const GridMap& grid, FieldArray static_distance,
 
 void replay_at(MovingObstacle& o, double t) {
   const std::vector<TrackSample>& track = o.track;
-  o.present = track.front().t <= t && t <= track.back().t;
+  // Why the tolerance: the clock is a sum of steps' dt, so ten steps of 0.1 s come to
+  // 0.9999999999999999 s, and a sample at 1.0 s must count as reached.
+  constexpr double kTimeTolerance = 1e-9;
+  o.present = track.front().t - kTimeTolerance <= t && t <= track.back().t + kTimeTolerance;
   // 1. The segment [k - 1, k] that holds t (the ends hold the first and last samples).
   const auto after = std::upper_bound(track.begin(), track.end(), t,
                                       [](double value, const TrackSample& q) { return value < q.t; });
@@ -95,6 +98,8 @@ void ObstacleMotion::step(double dt, const std::vector<double>& turns) {
       case MotionType::Replay:
         replay_at(o, time_);
         continue;
+      case MotionType::Scripted:
+        continue;  // the caller moves it (set_scripted)
       case MotionType::Patrol: {
         const Vec2 target = o.waypoints[static_cast<size_t>(o.leg) % o.waypoints.size()];
         const double gx = target.x - o.x, gy = target.y - o.y;
@@ -134,6 +139,25 @@ void ObstacleMotion::step(double dt, const std::vector<double>& turns) {
       }
     }
   }
+}
+
+void ObstacleMotion::set_scripted(Index i, double x, double y, double vx, double vy, bool present) {
+  if (i < 0 || i >= static_cast<Index>(obstacles_.size())) {
+    throw std::out_of_range("ObstacleMotion.set_scripted: obstacle " + std::to_string(i) + " of " +
+                            std::to_string(obstacles_.size()));
+  }
+  MovingObstacle& o = obstacles_[static_cast<size_t>(i)];
+  if (o.type != MotionType::Scripted) {
+    throw std::invalid_argument("ObstacleMotion.set_scripted: obstacle " + std::to_string(i) + " is not scripted");
+  }
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(vx) || !std::isfinite(vy)) {
+    throw std::invalid_argument("ObstacleMotion.set_scripted: the state must be finite");
+  }
+  o.x = x;
+  o.y = y;
+  o.vx = vx;
+  o.vy = vy;
+  o.present = present;
 }
 
 void ObstacleMotion::shapes(std::vector<Disc>& discs, std::vector<Box>& boxes) const {

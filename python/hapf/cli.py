@@ -20,6 +20,10 @@ EXAMPLES = {
     "fields": "example: hapf fields map1 --preset table1 --out results/fields",
     "scenarios": "example: hapf scenarios ../shared/benchmarks/movingai/scen/arena2.map.scen",
     "study": "example: hapf study --out study --pairs 5",
+    "benchmark crowds": "example: hapf benchmark crowds --dataset biwi_eth.txt --episodes 10 "
+                        "--methods hybrid+apf,navfn+dwa --reactive orca --out eth",
+    "benchmark barn": "example: hapf benchmark barn --barn-dir barn --worlds 0-249 "
+                      "--methods navfn+dwa,hybrid+apf --out barn_results",
     "simulate": "example: hapf simulate maps/scenarios/map1_walkers.yaml --method hybrid+apf "
                 "--out sim",
     "serve": "example: hapf serve --open\n"
@@ -299,6 +303,35 @@ def _study(args: argparse.Namespace) -> int:
     return 0
 
 
+def _methods(text: str) -> list[str]:
+    """--methods M[,M...]: names split at commas (and spaces)."""
+    return [m for part in text.replace(",", " ").split() for m in [part.strip()] if m]
+
+
+def _benchmark_barn(args: argparse.Namespace) -> int:
+    from hapf.barn import run_barn_benchmark
+
+    for path in run_barn_benchmark(args.barn_dir, args.out, worlds=args.worlds,
+                                   methods=_methods(args.methods), runs=args.runs,
+                                   save_episodes=args.save_episodes, workers=args.workers,
+                                   engine=args.engine, scheduler=args.scheduler,
+                                   progress=not args.quiet):
+        print(path)
+    return 0
+
+
+def _benchmark_crowds(args: argparse.Namespace) -> int:
+    from hapf.crowd_benchmark import run_crowd_benchmark
+
+    for path in run_crowd_benchmark(args.dataset, args.out, methods=_methods(args.methods),
+                                    episodes=args.episodes, seed=args.seed, robot=args.robot,
+                                    reactive=args.reactive, save_episodes=args.save_episodes,
+                                    workers=args.workers, engine=args.engine,
+                                    scheduler=args.scheduler, progress=not args.quiet):
+        print(path)
+    return 0
+
+
 def _simulate(args: argparse.Namespace) -> int:
     from hapf import sim
 
@@ -444,6 +477,61 @@ def build_parser() -> argparse.ArgumentParser:
                    "maps/scenarios/)")
     p.add_argument("--methods", nargs="+", help="with --dynamic: simulator methods (default: all)")
     p.set_defaults(run=_study)
+
+    p = sub.add_parser("benchmark", help="benchmarks the field shares: BARN's worlds and "
+                       "real crowds",
+                       description="Run simulator methods on a shared benchmark and write "
+                                   "rows, a summary with Wilson intervals, figures and "
+                                   "results.md.")
+    bench = p.add_subparsers(dest="benchmark", required=True, parser_class=_Parser)
+    p = bench.add_parser("barn", help="BARN's Gazebo worlds under its protocol",
+                         epilog=EXAMPLES["benchmark barn"], formatter_class=fmt,
+                         description="A Jackal from (-2.25, 3.0) to 10 m ahead in each BARN "
+                                     "world: success within 1 m, a collision ends the run, "
+                                     "100 s limit; the metric success * OT / clip(AT, 2 OT, "
+                                     "8 OT) with OT from the world's path file. A killed run "
+                                     "resumes from --out's journal.")
+    p.add_argument("--barn-dir", type=Path, required=True,
+                   help="a folder of worlds/world_N.world[.gz] and path_files/path_N.npy")
+    p.add_argument("--worlds", default="0-249", help="world numbers: 0-249, 0,6,12 or a mix")
+    p.add_argument("--methods", required=True, help="simulator methods, M[,M...]")
+    p.add_argument("--runs", type=int, default=1, help="runs of each world and method "
+                   "(run r draws the lidar's noise from seed r)")
+    p.add_argument("--workers", type=int, help="processes (default: every core)")
+    p.add_argument("--engine", choices=sweeps.ENGINES, default="processes")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="with --engine dask")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--save-episodes", action="store_true",
+                   help="each run's steps.csv and summary.json in episodes/<method>/world_N/")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=_benchmark_barn)
+    from hapf.crowd_benchmark import REACTIVE
+
+    p = bench.add_parser("crowds", help="a robot across real pedestrians (ETH/UCY)",
+                         epilog=EXAMPLES["benchmark crowds"], formatter_class=fmt,
+                         description="A robot crosses a scene of recorded pedestrians, "
+                                     "replayed unaware of it or walking with ORCA, as "
+                                     "SocNavBench runs it; CrowdNav's metrics. Each episode "
+                                     "is written as a scenario that hapf simulate runs alone.")
+    p.add_argument("--dataset", type=Path, required=True,
+                   help="an ETH/UCY text file (frame, pedestrian, x, y)")
+    p.add_argument("--episodes", type=int, default=10, help="episodes to draw")
+    p.add_argument("--seed", type=int, default=0, help="the episodes' seed")
+    p.add_argument("--methods", required=True, help="simulator methods, M[,M...]")
+    p.add_argument("--robot", help="a preset (turtlebot3_burger, turtlebot3_waffle, jackal) "
+                   "or a YAML file of robot fields (default: CrowdNav's disc of 0.3 m at 1 m/s)")
+    p.add_argument("--reactive", choices=REACTIVE, default="none",
+                   help="none: the recorded tracks; orca: each walks to its last position "
+                   "with ORCA, the robot an agent (needs hapf[crowds])")
+    p.add_argument("--workers", type=int, help="processes (default: every core)")
+    p.add_argument("--engine", choices=sweeps.ENGINES, default="processes")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="with --engine dask")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.add_argument("--save-episodes", action="store_true", help="each episode's steps.csv, "
+                   "obstacles.csv and summary.json in episodes/<method>/episode_<k>/, and an "
+                   "animation of episode 0")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(run=_benchmark_crowds)
 
     from hapf.sim import METHODS
     from hapf.sim.controllers import summary

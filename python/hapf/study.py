@@ -59,6 +59,23 @@ def wilson_interval(
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+def outcome_rates(statuses: Sequence[str]) -> dict[str, float]:
+    """The success, collision and timeout rates of episodes' statuses, each with its
+    Wilson 95 % interval (``success_rate``, ``success_low``, ``success_high``, ...). A run
+    that stopped short of the goal without a collision counts as a timeout, as BARN and
+    CrowdNav know only these three; so the rates sum to 1."""
+    n = len(statuses)
+    counts = {"success": sum(s == "REACHED" for s in statuses),
+              "collision": sum(s == "COLLISION" for s in statuses)}
+    counts["timeout"] = n - counts["success"] - counts["collision"]
+    out: dict[str, float] = {}
+    for name, k in counts.items():
+        low, high = wilson_interval(k, n)
+        out.update({f"{name}_rate": k / n if n else 0.0, f"{name}_low": low,
+                    f"{name}_high": high})
+    return out
+
+
 Pair = tuple[tuple[int, int], tuple[int, int]]
 
 

@@ -112,15 +112,22 @@ def read_finished(out: str | os.PathLike[str]) -> dict[str, dict[str, Any]]:
     if final.is_file():
         for row in json.loads(final.read_text()):
             rows[row_key(row)] = row
-    journal = journal_path(out)
-    if journal.is_file():
-        for line in journal.read_text().splitlines():
-            try:
-                row = json.loads(line)
-            except json.JSONDecodeError:
-                continue  # the line being written when the sweep was stopped
-            rows[row_key(row)] = row
+    for row in read_journal(journal_path(out)):
+        rows[row_key(row)] = row
     return rows
+
+
+def read_journal(journal: str | os.PathLike[str]) -> Iterator[dict[str, Any]]:
+    """The rows of a journal (JSON lines), none when it is absent; a line cut short by an
+    interruption is skipped."""
+    journal = Path(journal)
+    if not journal.is_file():
+        return
+    for line in journal.read_text().splitlines():
+        try:
+            yield json.loads(line)
+        except json.JSONDecodeError:
+            continue  # the line being written when the run was stopped
 
 
 def sweep_to_files(
@@ -138,8 +145,31 @@ def sweep_to_files(
     """
     out = Path(out)
     done = read_finished(out) if resume else {}
-    todo = [t for t in tasks if t.key() not in done]
     journal = journal_path(out)
+    rows = journaled_sweep(tasks, journal, task_key=Task.key, row_key=row_key, done=done,
+                           resume=resume, **sweep_options)
+    paths = write_rows(rows, out.with_suffix(""))
+    journal.unlink()
+    return paths
+
+
+def journaled_sweep(tasks: Sequence[Any], journal: str | os.PathLike[str], *,
+                    task_key: Callable[[Any], str], row_key: Callable[[dict[str, Any]], str],
+                    done: dict[str, dict[str, Any]] | None = None, resume: bool = False,
+                    **sweep_options: Any) -> list[dict[str, Any]]:
+    """The rows of ``tasks`` in their order, every finished row appended and flushed to
+    ``journal`` (JSON lines) as it comes, so that a killed run loses none.
+
+    With ``resume``, the rows the journal already holds (a line cut short by the kill is
+    ignored) and those in ``done`` are kept, not run again. ``task_key`` and ``row_key``
+    give a task and the row it produces the same identity. The journal is left for the
+    caller to remove once its own outputs are written."""
+    journal = Path(journal)
+    done = dict(done or {})
+    if resume:
+        for row in read_journal(journal):
+            done[row_key(row)] = row
+    todo = [t for t in tasks if task_key(t) not in done]
     journal.parent.mkdir(parents=True, exist_ok=True)
     with open(journal, "a" if resume else "w") as log:
         for row in sweep(todo, **sweep_options):
@@ -147,10 +177,7 @@ def sweep_to_files(
             log.flush()
             os.fsync(log.fileno())
             done[row_key(row)] = row
-    rows = [done[t.key()] for t in tasks]
-    paths = write_rows(rows, out.with_suffix(""))
-    journal.unlink()
-    return paths
+    return [done[task_key(t)] for t in tasks]
 
 
 def run_task(task: Task) -> dict[str, Any]:

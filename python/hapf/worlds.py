@@ -18,6 +18,7 @@ import gzip
 import math
 import os
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -296,7 +297,7 @@ def rasterise_shapes(shapes: WorldShapes, rows: int, cols: int, resolution: floa
 
 
 def load_world(path: str | os.PathLike[str], *, resolution: float = 0.05,
-               margin: float = 1.0) -> WorldMap:
+               margin: float = 1.0, cover: Sequence[tuple[float, float]] = ()) -> WorldMap:
     """A Gazebo SDF world (``.world`` or ``.world.gz``) as a map.
 
     The grid covers the static models' collision shapes (cylinders, boxes and spheres, at
@@ -304,6 +305,8 @@ def load_world(path: str | os.PathLike[str], *, resolution: float = 0.05,
     every side, at ``resolution`` metres a cell, in the world's frame. A cell is occupied
     when a shape overlaps its square; the exact shapes are :attr:`WorldMap.shapes`. An
     ``<include>`` or a mesh raises ValueError naming it, as does a world with no shape.
+    ``cover`` lists (x, y) points the grid covers too, with the same margin (a start
+    and a goal beyond the shapes, as BARN's goal lies beyond its obstacles).
     """
     if not (isinstance(resolution, (int, float)) and math.isfinite(resolution) and resolution > 0):
         raise ValueError(f"resolution must be finite and > 0, got {resolution!r}")
@@ -313,6 +316,11 @@ def load_world(path: str | os.PathLike[str], *, resolution: float = 0.05,
     if len(shapes) == 0:
         raise ValueError(f"{path}: no static collision shape (cylinder, box or sphere)")
     x0, y0, x1, y1 = shapes.extent()
+    for point in cover:
+        px, py = (float(v) for v in point)
+        if not (math.isfinite(px) and math.isfinite(py)):
+            raise ValueError(f"cover: the point {point!r} is not finite")
+        x0, y0, x1, y1 = min(x0, px), min(y0, py), max(x1, px), max(y1, py)
     origin = (x0 - margin, y0 - margin)
     cols = math.ceil((x1 + margin - origin[0]) / resolution - 1e-9)
     rows = math.ceil((y1 + margin - origin[1]) / resolution - 1e-9)

@@ -105,9 +105,9 @@ TEST(ObstacleMotion, AReplayIsInterpolatedAndPresentOnlyWithinItsTrack) {
     EXPECT_TRUE(motion.obstacles()[0].present) << t;
     EXPECT_NEAR(motion.obstacles()[0].x, x, 1e-9) << t;
     EXPECT_NEAR(motion.obstacles()[0].y, y, 1e-9) << t;
+    // Within the last segment, its velocity: (0, -2) / 0.4 s.
+    if (std::abs(t - 0.8) < 1e-9) EXPECT_NEAR(motion.obstacles()[0].vy, -5.0, 1e-9);
   }
-  // The last segment's velocity: (0, -2) / 0.4 s.
-  EXPECT_NEAR(motion.obstacles()[0].vy, -5.0, 1e-9);
   motion.shapes(discs, boxes);
   EXPECT_EQ(discs.size(), 2U);
   // After its last sample it has left: no shape, no speed, where it left.
@@ -125,6 +125,34 @@ TEST(ObstacleMotion, AReplayIsInterpolatedAndPresentOnlyWithinItsTrack) {
   EXPECT_THROW(ObstacleMotion(grid, FieldArray::Constant(10, 20, 100.0), {bad}), std::invalid_argument);
   bad.track = {{0.0, std::nan(""), 0.0}};
   EXPECT_THROW(ObstacleMotion(grid, FieldArray::Constant(10, 20, 100.0), {bad}), std::invalid_argument);
+}
+
+TEST(ObstacleMotion, AScriptedObstacleMovesOnlyWhereItsCallerPutsIt) {
+  const GridMap grid(OccupancyArray::Zero(10, 20), 0.1);
+  MovingObstacle walker;
+  walker.type = MotionType::Scripted;
+  walker.radius = 0.3;
+  walker.x = 1.0;
+  walker.vx = 5.0;  // a step does not move it: its caller does
+  walker.present = false;
+  MovingObstacle rock;
+  rock.radius = 0.1;
+  ObstacleMotion motion(grid, FieldArray::Constant(10, 20, 100.0), {walker, rock});
+  motion.step(0.1, {});
+  EXPECT_DOUBLE_EQ(motion.obstacles()[0].x, 1.0);
+  std::vector<Disc> discs;
+  std::vector<Box> boxes;
+  motion.shapes(discs, boxes);
+  EXPECT_EQ(discs.size(), 1U);  // absent until its caller says
+  motion.set_scripted(0, 1.5, 0.5, 1.0, 0.0, true);
+  motion.shapes(discs, boxes);
+  ASSERT_EQ(discs.size(), 2U);
+  EXPECT_DOUBLE_EQ(discs[0].x, 1.5);
+  EXPECT_DOUBLE_EQ(discs[0].y, 0.5);
+  EXPECT_THROW(motion.set_scripted(1, 0.0, 0.0, 0.0, 0.0, true), std::invalid_argument);  // not scripted
+  EXPECT_THROW(motion.set_scripted(2, 0.0, 0.0, 0.0, 0.0, true), std::out_of_range);
+  EXPECT_THROW(motion.set_scripted(0, std::nan(""), 0.0, 0.0, 0.0, true), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(motion.obstacles()[0].x, 1.5);  // nothing half-applied
 }
 
 TEST(ConfigurationSpace, FollowsTheThresholdInABox) {

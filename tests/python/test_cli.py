@@ -87,7 +87,7 @@ def test_user_errors_are_one_line_and_exit_2(args):
 
 @pytest.mark.parametrize("command", sorted(EXAMPLES))
 def test_help_has_an_example(command):
-    done = hapf_cli(command, "--help")
+    done = hapf_cli(*command.split(), "--help")
     assert done.returncode == 0 and "example: hapf " + command in done.stdout
 
 

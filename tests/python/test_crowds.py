@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 import pytest
@@ -128,3 +129,126 @@ def test_bad_replays_are_refused_by_name():
         _scenario([[1.0, 2.0, 3.0], [1.0, 2.0, 4.0]])
     with pytest.raises(ValueError, match=r"track\[0\]: expected \[t, x, y\]"):
         _scenario([[1.0, 2.0]])
+
+
+# -- the crowd benchmark ---------------------------------------------------------------------
+
+SCENE = "".join(f"{f}\t{pid}\t{x:.2f}\t{y:.2f}\n" for pid, (x0, y0, vx, vy) in
+                enumerate([(0.0, 0.0, 1.0, 0.5), (12.0, 9.0, -1.0, -0.5), (6.0, 0.0, 0.0, 1.0)], 1)
+                for f in range(0, 400, 10)
+                for x, y in [(x0 + vx * 0.04 * f / 4, y0 + vy * 0.04 * f / 4)])
+
+
+def _scene(tmp_path: Path) -> Path:
+    return _file(tmp_path, SCENE)
+
+
+def test_episodes_are_drawn_as_the_protocol_says(tmp_path):
+    from hapf.crowd_benchmark import INSET, MIN_CROSSING, draw_episode
+
+    crowd = load_eth_ucy(_scene(tmp_path))
+    x0, y0, x1, y1 = crowd.extent()
+    first, last = crowd.duration()
+    for k in range(20):
+        e = draw_episode(crowd, 7, k, 0.3, 1.0)
+        start, goal = (e["start_x"], e["start_y"]), (e["goal_x"], e["goal_y"])
+        assert math.dist(start, goal) >= MIN_CROSSING
+        # On opposite edges, INSET inside the extent.
+        xs, ys = {round(start[0], 9), round(goal[0], 9)}, {round(start[1], 9), round(goal[1], 9)}
+        on_x = xs == {round(x0 + INSET, 9), round(x1 - INSET, 9)}
+        on_y = ys == {round(y0 + INSET, 9), round(y1 - INSET, 9)}
+        assert on_x or on_y
+        for p in (start, goal):
+            assert x0 + INSET - 1e-9 <= p[0] <= x1 - INSET + 1e-9
+            assert y0 + INSET - 1e-9 <= p[1] <= y1 - INSET + 1e-9
+        assert first <= e["t0"] <= last
+        # 1 m between the robot's edge and every pedestrian's at t0.
+        for q in crowd.positions(e["t0"]):
+            assert np.linalg.norm(q - start) - 0.3 - 0.3 >= INSET - 1e-9
+    assert draw_episode(crowd, 7, 3, 0.3, 1.0) == draw_episode(crowd, 7, 3, 0.3, 1.0)
+    assert draw_episode(crowd, 7, 3, 0.3, 1.0) != draw_episode(crowd, 8, 3, 0.3, 1.0)
+
+
+def test_separation_and_discomfort_from_a_hand_made_episode():
+    import hapf_cpp
+    from hapf.crowd_benchmark import separations
+
+    class Episode:
+        steps: ClassVar = [{"step": 0, "x": 0.0, "y": 0.0, "yaw": 0.0},
+                 {"step": 1, "x": 0.0, "y": 0.0, "yaw": 0.0},
+                 {"step": 2, "x": 1.0, "y": 0.0, "yaw": 0.0},
+                 {"step": 3, "x": 2.0, "y": 0.0, "yaw": 0.0}]
+        obstacles: ClassVar = [{"step": 1, "x": 3.0, "y": 0.0, "radius": 0.3},
+                     {"step": 2, "x": 1.0, "y": 0.7, "radius": 0.3},
+                     {"step": 2, "x": 5.0, "y": 0.0, "radius": 0.3}]
+
+    gaps = separations(Episode(), hapf_cpp.Footprint.disc(0.3))
+    np.testing.assert_allclose(gaps, [2.4, 0.1, math.inf])
+
+
+def test_a_benchmark_run_writes_scenarios_that_run_alone(tmp_path):
+    import csv
+    import json
+    import subprocess
+    import sys
+
+    from hapf.crowd_benchmark import run_crowd_benchmark
+
+    out = tmp_path / "out"
+    written = run_crowd_benchmark(_scene(tmp_path), out, methods=["navfn+dwa"], episodes=2,
+                                  seed=1, workers=1, save_episodes=True)
+    assert {"rows.csv", "episodes.csv", "summary.json", "results.md", "outcomes.png"} <= \
+        {p.name for p in written}
+    with (out / "episodes.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert list(rows[0])[:7] == ["episode", "t0", "start_x", "start_y", "goal_x", "goal_y",
+                                  "status"]
+    assert len(rows) == 2 and [r["episode"] for r in rows] == ["0", "1"]
+    summary = json.loads((out / "summary.json").read_text())[0]
+    assert summary["success_rate"] + summary["collision_rate"] + summary["timeout_rate"] == 1.0
+    # Episode 1 again, alone, through hapf simulate: the same outcome and time.
+    saved = json.loads((out / "episodes" / "navfn+dwa" / "episode_1" / "summary.json").read_text())
+    again = subprocess.run([sys.executable, "-m", "hapf", "simulate",
+                            str(out / "scenarios" / "episode_1.yaml"), "--method", "navfn+dwa",
+                            "--out", str(tmp_path / "again"), "--no-animation"],
+                           capture_output=True, text=True)
+    alone = json.loads((tmp_path / "again" / "summary.json").read_text())
+    assert (alone["status"], alone["duration"]) == (saved["status"], saved["duration"])
+    row = next(r for r in rows if r["episode"] == "1")
+    assert row["status"] == saved["status"]
+    assert again.returncode == (0 if saved["status"] == "REACHED" else 1)
+
+
+def test_orca_walkers_avoid_a_standing_robot_and_leave_at_their_goal():
+    # A walker heads through the robot's disc (0.1 m off its centre: ORCA stalls in a
+    # perfectly symmetric meeting); with ORCA it goes round it.
+    obstacle = {"shape": "disc", "radius": 0.3, "position": [3.0, 5.1],
+                "motion": {"type": "orca", "goal": [8.0, 5.1], "speed": 1.0}}
+    late = {"shape": "disc", "radius": 0.3, "position": [10.0, 8.0],
+            "motion": {"type": "orca", "goal": [11.0, 8.0], "speed": 1.0, "start_time": 1.0}}
+    scenario = sim.parse_scenario({
+        "map": "hall_map.yaml", "robot": {"preset": "jackal", "max_speed": 1.0},
+        "start": [5.5, 5.0, 0.0], "goal": [12.5, 5.0], "dt": 0.1, "time_limit": 30,
+        "sensor": {"type": "lidar", "beams": 90, "fov": 2 * math.pi, "range_min": 0.1,
+                   "range_max": 10.0}, "obstacles": [obstacle, late]}, base=SCENARIOS)
+    world = World(scenario)
+    assert list(world.present) == [True, False]
+    robot = (5.5, 5.0, 0.0, 0.0, scenario.robot_radius)
+    least = math.inf
+    for step in range(100):
+        world.move_obstacles(robot)
+        if world.present[0]:
+            least = min(least, math.dist(world.positions[0], robot[:2]) - 0.3 - robot[4])
+        if step == 9:
+            assert world.present[1]  # it appears at 1.0 s
+    assert least > 0.0
+    # Both arrived and left.
+    assert not world.present.any()
+    assert math.dist(world.positions[0], (8.0, 5.1)) <= 0.2
+    with pytest.raises(ValueError, match=r"motion.speed"):
+        sim.parse_scenario({"map": "hall_map.yaml", "robot": {"preset": "jackal"},
+                            "start": [5.5, 5.0], "goal": [12.5, 5.0], "dt": 0.1,
+                            "time_limit": 30, "sensor_range": 5,
+                            "obstacles": [{**obstacle, "motion": {"type": "orca",
+                                                                   "goal": [8, 5]}}]},
+                           base=SCENARIOS)

@@ -172,9 +172,9 @@ def test_bad_files_and_arguments_get_a_value_error(tmp_path):
 
 
 def test_load_map_and_scenarios_read_world_files():
-    grid = hapf.load_map(DATA / "world_0.world.gz")
+    grid = hapf.load_map(DATA / "worlds" / "world_0.world.gz")
     assert isinstance(grid, hapf.WorldMap) and grid.resolution == 0.05
-    text = gzip.decompress((DATA / "world_0.world.gz").read_bytes()).decode()
+    text = gzip.decompress((DATA / "worlds" / "world_0.world.gz").read_bytes()).decode()
     cylinders = len(re.findall(r"<collision name=[^>]*>\s*<geometry>\s*<cylinder>", text))
     assert len(grid.shapes) == len(grid.shapes.discs) == cylinders == 209
     # BARN's obstacles are cylinders of 0.075 m on a 0.15 m lattice (its README).
@@ -190,7 +190,7 @@ def test_load_map_and_scenarios_read_world_files():
 
 
 def test_the_simulator_collides_against_the_worlds_true_shapes(tmp_path):
-    world = DATA / "world_0.world.gz"
+    world = DATA / "worlds" / "world_0.world.gz"
     scenario = sim.parse_scenario({
         "map": str(world), "robot": {"preset": "jackal"}, "start": [-2.25, 3.0, 1.57],
         "goal": [-2.25, 4.5], "dt": 0.1, "time_limit": 10,

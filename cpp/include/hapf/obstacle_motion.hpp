@@ -17,7 +17,7 @@
 namespace hapf {
 
 /// How an obstacle moves.
-enum class MotionType : std::uint8_t { Static, Linear, Patrol, RandomWalk, Replay };
+enum class MotionType : std::uint8_t { Static, Linear, Patrol, RandomWalk, Replay, Scripted };
 
 /// A sample of a recorded track: where the obstacle was at time t (seconds, metres).
 struct TrackSample {
@@ -69,6 +69,10 @@ class ObstacleMotion {
   /// The true shapes now of the obstacles present: the discs, and the boxes, each in the
   /// obstacles' order.
   void shapes(std::vector<Disc>& discs, std::vector<Box>& boxes) const;
+  /// Moves a scripted obstacle (one whose motion a caller computes, as a crowd
+  /// simulator's agents): its position, velocity and presence. std::out_of_range for a
+  /// bad index, std::invalid_argument for one not scripted or a non-finite state.
+  void set_scripted(Index i, double x, double y, double vx, double vy, bool present);
   /// True when an obstacle's shape at (x, y) would reach a wall or leave the map.
   bool blocked(const MovingObstacle& o, double x, double y) const;
 

@@ -33,7 +33,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,8 +49,14 @@ from hapf.sim.scenario import RobotSpec
 #: Cells ahead on the path that the robot steers to (pure pursuit's lookahead).
 LOOKAHEAD = 6.0
 #: A diff drive's lookahead in metres: LOOKAHEAD_BASE + LOOKAHEAD_TIME * max_speed (at
-#: least LOOKAHEAD cells). Why metres: the robots' maps are 0.05 m grids, on which six
-#: cells would be a lookahead shorter than a TurtleBot.
+#: least LOOKAHEAD cells); the local APF's carrot takes the current speed instead of the
+#: top one (PathFollower.speed_scaled_lookahead), as Regulated Pure Pursuit scales its
+#: lookahead with the velocity. Why metres: the robots' maps are 0.05 m grids, on which
+#: six cells would be a lookahead shorter than a TurtleBot. Why the current speed for the
+#: APF: a pull toward a carrot set for the top speed (1.9 m ahead of a Jackal at 2 m/s)
+#: cuts the corners of a winding passage, and a robot the guard has stopped there would
+#: aim at it forever. (Pure pursuit keeps the top speed's: a short carrot makes its arcs
+#: sharp, and it has no push to keep it off the walls.)
 LOOKAHEAD_BASE = 0.3
 LOOKAHEAD_TIME = 0.8
 #: The APF's push against the carrot's unit pull, at most (hybrid+apf): 2 on the
@@ -130,6 +136,7 @@ class Controller:
     def __init__(self) -> None:
         self.replans = 0
         self.latencies: list[float] = []
+        self.held = 0  # steps the guard has held the robot still while it would go
         self.path: np.ndarray | None = None  # (row, col) cells of the current plan
         #: The motion the controller intends over the next second, (x, y) points (drawn).
         self.intent: np.ndarray | None = None
@@ -159,7 +166,7 @@ class Controller:
             return Command(v=obs.robot.max_speed, direction=(float(direction[1]),
                                                              float(-direction[0])))
         if direction is None and carrot is None:
-            return self._guard(obs, 0.0, 0.0)
+            return self._patient_guard(obs, 0.0, 0.0)
         x, y, yaw = obs.pose
         spec = obs.robot
         goal_gap = float(np.hypot(obs.goal[0] - x, obs.goal[1] - y))
@@ -184,7 +191,20 @@ class Controller:
         else:
             w = float(np.clip(HEADING_GAIN * error, -spec.max_angular_speed,
                               spec.max_angular_speed))
-        return self._guard(obs, v, w)
+        return self._patient_guard(obs, v, w)
+
+    def _patient_guard(self, obs: Observation, v: float, w: float,
+                       radius: float | None = None) -> Command:
+        """The guard (:meth:`_guard`) with patience. Why: the guard keeps from fresh marks
+        as from people closing in; when it has held the robot still for STANDOFF_SECONDS
+        while the controller would go, those marks did not come (they stand: a lidar's
+        noise keeps marking new cells at a cylinder's edge), and it keeps from them as
+        from obstacles instead."""
+        patient = self.held * obs.dt < STANDOFF_SECONDS
+        command = self._guard(obs, v, w, None if patient else 0.0, radius=radius)
+        wants, moves = abs(v) > 1e-3 or abs(w) > 1e-3, abs(command.v) > 1e-3
+        self.held = self.held + 1 if wants and not moves else 0
+        return command
 
     def _guard(self, obs: Observation, v: float, w: float,
                mark_speed: float | None = None, radius: float | None = None) -> Command:
@@ -339,12 +359,16 @@ class PathFollower(Controller):
         ahead = self.path[self.index:]
         return bool(belief.cspace[ahead[:, 0], ahead[:, 1]].any())
 
+    #: On a diff drive, the lookahead grows with the current speed, not the top one.
+    speed_scaled_lookahead = False
+
     def lookahead(self, obs: Observation) -> float:
         """The carrot's distance ahead, cells: LOOKAHEAD, or on a diff drive the metric
         lookahead when longer."""
         if obs.robot.model != "diff_drive":
             return LOOKAHEAD
-        metres = LOOKAHEAD_BASE + LOOKAHEAD_TIME * obs.robot.max_speed
+        speed = abs(obs.velocity[0]) if self.speed_scaled_lookahead else obs.robot.max_speed
+        metres = LOOKAHEAD_BASE + LOOKAHEAD_TIME * speed
         return max(LOOKAHEAD, metres / obs.map.resolution)
 
     def carrot(self, obs: Observation) -> np.ndarray | None:
@@ -413,6 +437,7 @@ class HybridApf(HybridReplan):
 
     name = "hybrid+apf"
     replan_every = 0
+    speed_scaled_lookahead = True
 
     def reset(self, obs: Observation) -> None:
         super().reset(obs)
@@ -493,7 +518,7 @@ class LocalPlannerFollower(PathFollower):
     def reset(self, obs: Observation) -> None:
         self.local: LocalPlanner = LOCAL_PLANNERS[self.local_name](seed=obs.seed)
         self.local.reset()
-        self.held = 0  # steps the guard has stopped what the local planner chose
+        self.held = 0
         self.best = math.inf
         self.since = 0
         super().reset(obs)
@@ -526,20 +551,11 @@ class LocalPlannerFollower(PathFollower):
         self.trajectory = np.asarray(plan.trajectory)[:, :2]
         v, w = plan.command
         if diff_drive:
-            # The guard (a collision monitor) after the local planner. Why the patience:
-            # the guard keeps from fresh marks as from people closing in; when it has
-            # held the robot still for STANDOFF_SECONDS while the local planner would go,
-            # those marks did not come (they stand), and it keeps from them as from
-            # obstacles instead.
-            # The guard keeps the inscribed disc clear of the map: the local planner has
+            # The guard (a collision monitor, patient: _patient_guard) after the local
+            # planner. It keeps the inscribed disc clear of the map: the local planner has
             # checked the whole footprint along its trajectory, and the circumscribed disc
             # would stop it in a passage its footprint fits.
-            patient = self.held * obs.dt < STANDOFF_SECONDS
-            command = self._guard(obs, v, w, None if patient else 0.0,
-                                  radius=self._inscribed(spec))
-            wants, moves = abs(v) > 1e-3 or abs(w) > 1e-3, abs(command.v) > 1e-3
-            self.held = self.held + 1 if wants and not moves else 0
-            return command
+            return self._patient_guard(obs, v, w, radius=self._inscribed(spec))
         if abs(v) < 1e-12:
             return STOP
         heading = state[2] + w * obs.dt
@@ -604,6 +620,18 @@ for _g in GLOBAL_PLANNERS:
     for _l in LOCAL_NAMES:
         if f"{_g}+{_l}" not in METHODS:
             register(_composition(_g, _l))
+
+
+def check_methods(methods: Sequence[str]) -> list[str]:
+    """The method names as a list, after checking each (ValueError listing the methods
+    for an unknown one, and for none at all)."""
+    methods = list(methods)
+    if not methods:
+        raise ValueError("methods: none given")
+    for method in methods:
+        if method not in METHODS:
+            raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
+    return methods
 
 
 def make_controller(method: str | Controller) -> Controller:

@@ -232,7 +232,10 @@ class Simulation:
         step = self.step_index
         t_step = time.perf_counter()
         # 1. The obstacles move; each one's motion against the standing robot.
-        discs_before, boxes_before = world.move_obstacles()
+        x0, y0, yaw0 = robot.pose
+        v0 = robot.velocity[0]
+        discs_before, boxes_before = world.move_obstacles(
+            (x0, y0, v0 * math.cos(yaw0), v0 * math.sin(yaw0), self.radius))
         clearance = world.scene.shapes_swept_clearance(robot.footprint, robot.pose,
                                                        discs_before, boxes_before,
                                                        reach=self.reach, max_step=self.max_step)

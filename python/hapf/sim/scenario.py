@@ -18,6 +18,8 @@ The format (YAML; world coordinates in metres in the map's ROS frame)::
         motion: {type: linear, velocity: [0, 3]}      # or static
         # {type: patrol, waypoints: [[x, y], ...], speed: 2}
         # {type: replay, track: [[t, x, y], ...]}  (present from its first sample to its last)
+        # {type: orca, goal: [x, y], speed: 1.2, start_time: 0}  (navground's ORCA: avoids
+        #   the others and the robot; appears at start_time, leaves at its goal)
         # {type: random_walk, speed: 2}
         hidden: false         # true: in the world, not in the robot's first map
 
@@ -69,7 +71,7 @@ import hapf_cpp
 
 Point = tuple[float, float]
 
-MOTIONS = ("static", "linear", "patrol", "random_walk", "replay")
+MOTIONS = ("static", "linear", "patrol", "random_walk", "replay", "orca")
 SHAPES = ("disc", "rect")
 MODELS = ("holonomic", "diff_drive")
 SENSORS = ("range", "lidar")
@@ -118,6 +120,11 @@ class Motion:
     #: metres, the times increasing; linearly interpolated, present from the first sample
     #: to the last.
     track: tuple[tuple[float, float, float], ...] = ()
+    #: An ORCA walker's goal (x, y): it appears at ``start_time`` (seconds) where it is
+    #: placed, walks there at ``speed`` avoiding the others and the robot (navground's
+    #: ORCA), and leaves when it arrives.
+    goal: Point | None = None
+    start_time: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -248,7 +255,8 @@ def _known(data: Mapping[str, Any], allowed: tuple[str, ...], where: str) -> Non
 
 def _motion(value: Any, where: str) -> Motion:
     data = _mapping(value, where)
-    _known(data, ("type", "velocity", "waypoints", "speed", "track"), where)
+    _known(data, ("type", "velocity", "waypoints", "speed", "track", "goal", "start_time"),
+           where)
     kind = data.get("type", "static")
     if kind not in MOTIONS:
         raise ValueError(f"{where}.type: must be one of {', '.join(MOTIONS)}, got {kind!r}")
@@ -267,6 +275,11 @@ def _motion(value: Any, where: str) -> Motion:
         return Motion(kind, speed=_number(data.get("speed"), f"{where}.speed", positive=True))
     if kind == "replay":
         return Motion(kind, track=_track(data.get("track"), f"{where}.track"))
+    if kind == "orca":
+        return Motion(kind, goal=_point(data.get("goal"), f"{where}.goal"),
+                      speed=_number(data.get("speed"), f"{where}.speed", positive=True),
+                      start_time=_number(data.get("start_time", 0.0), f"{where}.start_time",
+                                         non_negative=True))
     return Motion("static")
 
 
@@ -414,8 +427,10 @@ def _start(value: Any) -> tuple[Point, float]:
     return _point(value, "start"), 0.0
 
 
-def parse_scenario(data: Any, base: str | os.PathLike[str] = ".", name: str = "") -> Scenario:
-    """A Scenario from parsed YAML ``data``; map files are looked up relative to ``base``."""
+def parse_scenario(data: Any, base: str | os.PathLike[str] = ".", name: str = "", *,
+                   grid: hapf_cpp.GridMap | None = None) -> Scenario:
+    """A Scenario from parsed YAML ``data``; map files are looked up relative to ``base``.
+    ``grid``, when given, is the map already loaded (``map`` then only names it)."""
     from hapf import maps
 
     data = _mapping(data, "scenario")
@@ -431,10 +446,13 @@ def parse_scenario(data: Any, base: str | os.PathLike[str] = ".", name: str = ""
     if not isinstance(spec, str):
         raise ValueError(f"map: expected a built-in name or a file, got {spec!r}")
     candidate = Path(base) / spec
-    try:
-        grid = maps.resolve_map(str(candidate) if candidate.exists() else spec)[0]
-    except (ValueError, OSError) as e:
-        raise ValueError(f"map: {e}") from None
+    if grid is None:
+        try:
+            grid = maps.resolve_map(str(candidate) if candidate.exists() else spec)[0]
+        except (ValueError, OSError) as e:
+            raise ValueError(f"map: {e}") from None
+    elif not isinstance(grid, hapf_cpp.GridMap):
+        raise TypeError(f"grid: expected a GridMap, got {type(grid).__name__}")
     robot = _robot(data["robot"])
     radius = robot.planning_radius
     speed = robot.max_speed

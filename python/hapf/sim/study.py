@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 import hapf_cpp
-from hapf.sim.controllers import METHODS
+from hapf.sim.controllers import METHODS, check_methods
 from hapf.sim.episode import run_episode
 from hapf.sim.scenario import Scenario, load_scenario
 from hapf.study import wilson_interval
@@ -122,10 +122,7 @@ def run_dynamic_study(out_dir: str | os.PathLike[str], *, seeds: int = 5,
     from hapf.plotting import save_figure
     from hapf.sweeps import sweep
 
-    methods = list(methods or METHODS)
-    for m in methods:
-        if m not in METHODS:
-            raise ValueError(f"method must be one of {', '.join(METHODS)}, got {m!r}")
+    methods = check_methods(methods or list(METHODS))
     paths = [str(p) for p in (scenarios or shipped_scenarios())]
     tasks = [(p, m, s) for p in paths for m in methods for s in range(seeds)]
     rows = list(sweep(tasks, runner=run_episode_task, **sweep_options))

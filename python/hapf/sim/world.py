@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 import hapf_cpp
+from hapf.sim.orca import OrcaCrowd
 from hapf.sim.scenario import ObstacleSpec, Scenario
 from hapf.worlds import WorldShapes, rasterise_shapes
 
@@ -43,7 +44,7 @@ class ObstacleState:
         """How fast it moves, m/s."""
         m = self.spec.motion
         return float(np.linalg.norm(self.velocity)) \
-            if m.type in ("linear", "random_walk", "replay") \
+            if m.type in ("linear", "random_walk", "replay", "orca") \
             else m.speed
 
 
@@ -66,8 +67,11 @@ class World:
                 angle = self.rng.uniform(0, 2 * math.pi)
                 v = spec.motion.speed * np.array([math.cos(angle), math.sin(angle)])
             shape = {"radius": spec.radius} if spec.shape == "disc" else {"size": spec.size}
+            # An ORCA walker is scripted: the crowd (hapf.sim.orca) moves it.
+            kind = "scripted" if spec.motion.type == "orca" else spec.motion.type
             specs.append({"shape": spec.shape, **shape, "position": spec.position,
-                          "velocity": v, "type": spec.motion.type, "speed": spec.motion.speed,
+                          "velocity": v, "type": kind, "speed": spec.motion.speed,
+                          "present": spec.motion.start_time <= 0.0,
                           "waypoints": np.asarray(spec.motion.waypoints, float).reshape(-1, 2),
                           "track": np.asarray(spec.motion.track, float).reshape(-1, 3)})
         #: The obstacles' motion, in the C++ core.
@@ -75,6 +79,12 @@ class World:
         self.positions = self.motion.positions
         self.velocities = self.motion.velocities
         self.obstacles = [ObstacleState(spec, self, i) for i, spec in enumerate(scenario.obstacles)]
+        walkers = [(i, spec.position, spec.motion.goal, spec.motion.speed,
+                    spec.radius if spec.shape == "disc" else 0.5 * math.hypot(*spec.size),
+                    spec.motion.start_time)
+                   for i, spec in enumerate(scenario.obstacles) if spec.motion.type == "orca"]
+        #: The ORCA walkers, if any (they take the robot as an agent).
+        self.crowd = OrcaCrowd(walkers) if walkers else None
         # A Gazebo world's map keeps its exact shapes: the truth collides and scans
         # against them, and against cells only for a box turned off the grid's axes (the
         # scene's boxes are axis-aligned), whose cells cover it.
@@ -108,9 +118,11 @@ class World:
         then a world map's static shapes."""
         return self.scene.discs, self.scene.boxes
 
-    def move_obstacles(self) -> tuple[np.ndarray, np.ndarray]:
+    def move_obstacles(self, robot: tuple[float, float, float, float, float] | None = None
+                       ) -> tuple[np.ndarray, np.ndarray]:
         """One step of every obstacle's motion (:class:`hapf_cpp.ObstacleMotion`); a random
-        walk's heading turns by a draw of about a radian a second.
+        walk's heading turns by a draw of about a radian a second, and ORCA walkers take
+        ``robot`` ((x, y, vx, vy, radius), the truth's robot) as an agent.
 
         Returns the scene's shapes as they were before the step, in the order and number
         of the shapes now (:meth:`shapes`): an obstacle that has just appeared stands
@@ -120,6 +132,9 @@ class World:
         turns = self.rng.normal(0.0, math.sqrt(dt), size=walks) if walks else self._no_turns
         before, was_present = self.positions, self.present
         self.motion.step(dt, turns)
+        if self.crowd is not None:
+            for i, x, y, vx, vy, here in self.crowd.step(self.motion.time, dt, robot):
+                self.motion.set_scripted(i, x, y, vx, vy, here)
         self.positions = self.motion.positions
         self.velocities = self.motion.velocities
         self.present = self.motion.present

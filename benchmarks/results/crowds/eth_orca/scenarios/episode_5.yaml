@@ -1,0 +1,196 @@
+# biwi_eth, episode 5 (seed 0, reactive orca): t0 = 89.3 s in the recording; times below count from t0.
+map: biwi_eth_map.yaml
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+  max_decel: 20.0, max_angular_accel: 25.0}
+start: [4.325233599956687, -2.17, 1.759163]
+goal: [1.5840209521529003, 12.21]
+dt: 0.1
+time_limit: 43.917
+seed: 5
+goal_tolerance: 0.3
+sensor: {type: lidar, beams: 360, fov: 6.283185307179586, range_min: 0.1, range_max: 10.0, noise_std: 0.0}
+obstacles:
+- shape: disc
+  radius: 0.3
+  position: [1.727499999999984, 5.087499999999996]
+  motion:
+    type: orca
+    goal: [-3.12, 3.39]
+    speed: 2.249447721598922
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [3.0974999999999837, 4.702499999999997]
+  motion:
+    type: orca
+    goal: [-1.74, 3.15]
+    speed: 2.1640222019609685
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [3.9574999999999836, 4.4499999999999975]
+  motion:
+    type: orca
+    goal: [-1.73, 2.2]
+    speed: 2.4120055156747138
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [3.4624999999999835, 5.814999999999997]
+  motion:
+    type: orca
+    goal: [-2.04, 4.48]
+    speed: 2.3797134427959636
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [6.75499999999998, 4.279999999999998]
+  motion:
+    type: orca
+    goal: [-0.3, 3.4]
+    speed: 2.6721714812903765
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [8.959999999999983, 4.747499999999995]
+  motion:
+    type: orca
+    goal: [2.49, 3.74]
+    speed: 2.3981890063467617
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [10.12249999999998, 4.237499999999993]
+  motion:
+    type: orca
+    goal: [2.72, 2.4]
+    speed: 2.92374218197502
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [-4.44, 4.62]
+  motion:
+    type: orca
+    goal: [11.29, 5.57]
+    speed: 2.659527270832026
+    start_time: 0.29999999999999716
+- shape: disc
+  radius: 0.3
+  position: [11.67, 6.02]
+  motion:
+    type: orca
+    goal: [4.26, 6.41]
+    speed: 3.1004955199235043
+    start_time: 1.4999999999999858
+- shape: disc
+  radius: 0.3
+  position: [7.5, 7.25]
+  motion:
+    type: orca
+    goal: [0.12, 9.62]
+    speed: 2.774555418235108
+    start_time: 25.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [7.05, 8.44]
+  motion:
+    type: orca
+    goal: [6.4, 8.49]
+    speed: 0.1548132867397673
+    start_time: 25.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [8.09, 8.84]
+  motion:
+    type: orca
+    goal: [7.96, 8.77]
+    speed: 0.011499150437249396
+    start_time: 25.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [4.66, 6.69]
+  motion:
+    type: orca
+    goal: [12.24, 6.7]
+    speed: 3.1648364103382605
+    start_time: 25.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [4.71, 6.09]
+  motion:
+    type: orca
+    goal: [12.11, 5.97]
+    speed: 3.1022134031547104
+    start_time: 25.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [2.09, 3.92]
+  motion:
+    type: orca
+    goal: [12.49, 5.52]
+    speed: 2.9518919041322347
+    start_time: 25.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [12.32, 3.35]
+  motion:
+    type: orca
+    goal: [12.6, 3.23]
+    speed: 0.15833396053250615
+    start_time: 25.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [1.25, 7.97]
+  motion:
+    type: orca
+    goal: [11.69, 6.38]
+    speed: 2.997781656809229
+    start_time: 25.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [12.56, 5.46]
+  motion:
+    type: orca
+    goal: [-0.46, 5.54]
+    speed: 3.2709683494133177
+    start_time: 27.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [-1.06, 1.16]
+  motion:
+    type: orca
+    goal: [12.03, 4.74]
+    speed: 2.6247692099586692
+    start_time: 31.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [-1.16, 1.71]
+  motion:
+    type: orca
+    goal: [11.89, 5.22]
+    speed: 2.6104471862229954
+    start_time: 31.099999999999994
+- shape: disc
+  radius: 0.3
+  position: [12.65, 5.17]
+  motion:
+    type: orca
+    goal: [-1.24, 1.33]
+    speed: 2.468273292731944
+    start_time: 34.69999999999999
+- shape: disc
+  radius: 0.3
+  position: [13.26, 6.28]
+  motion:
+    type: orca
+    goal: [-1.82, 2.14]
+    speed: 2.6415002804045717
+    start_time: 34.69999999999999
+- shape: disc
+  radius: 0.3
+  position: [10.56, 6.37]
+  motion:
+    type: orca
+    goal: [2.7, 4.08]
+    speed: 2.565771114106433
+    start_time: 37.499999999999986

@@ -1,0 +1,7 @@
+image: biwi_hotel_map.pgm
+resolution: 0.05
+origin: [-4.25, -11.31, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary

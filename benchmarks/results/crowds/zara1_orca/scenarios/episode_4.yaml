@@ -1,0 +1,204 @@
+# crowds_zara01, episode 4 (seed 0, reactive orca): t0 = 257.8 s in the recording; times below count from t0.
+map: crowds_zara01_map.yaml
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+  max_decel: 20.0, max_angular_accel: 25.0}
+start: [10.250699870700984, 11.3864436051, -2.107298]
+goal: [3.8512132139260173, 0.62530411445]
+dt: 0.1
+time_limit: 37.561
+seed: 4
+goal_tolerance: 0.3
+sensor: {type: lidar, beams: 360, fov: 6.283185307179586, range_min: 0.1, range_max: 10.0, noise_std: 0.0}
+obstacles:
+- shape: disc
+  radius: 0.3
+  position: [9.015904366135, 2.73241604692]
+  motion:
+    type: orca
+    goal: [14.9087169705, 2.4169077917]
+    speed: 1.3699844791412499
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [8.695155539065, 3.508776375385]
+  motion:
+    type: orca
+    goal: [15.1271797543, 3.55603101573]
+    speed: 1.3816688497827607
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [2.677958054875, 3.4380137447699997]
+  motion:
+    type: orca
+    goal: [15.1856890548, 3.39207173333]
+    speed: 1.3174392165369229
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [2.7283644486350003, 2.728955479825]
+  motion:
+    type: orca
+    goal: [14.6281669794, 2.70234491216]
+    speed: 1.318336506754338
+    start_time: 0.0
+- shape: disc
+  radius: 0.3
+  position: [14.9430227834, 5.27438157367]
+  motion:
+    type: orca
+    goal: [0.175948831647, 5.4108949791]
+    speed: 1.0053472658359148
+    start_time: 1.3999999999999773
+- shape: disc
+  radius: 0.3
+  position: [14.8771472041, 4.44074289327]
+  motion:
+    type: orca
+    goal: [0.315697664438, 4.62785217624]
+    speed: 1.0835660226495811
+    start_time: 2.599999999999966
+- shape: disc
+  radius: 0.3
+  position: [15.0088983627, 5.19204394277]
+  motion:
+    type: orca
+    goal: [0.350845337746, 5.14980115822]
+    speed: 1.0556645894027
+    start_time: 3.0
+- shape: disc
+  radius: 0.3
+  position: [0.315697664438, 6.22902077252]
+  motion:
+    type: orca
+    goal: [14.9659634804, 6.31255170242]
+    speed: 1.1593201547519878
+    start_time: 3.3999999999999773
+- shape: disc
+  radius: 0.3
+  position: [0.210465109626, 6.94500017166]
+  motion:
+    type: orca
+    goal: [15.1244437079, 7.04762388554]
+    speed: 1.2161761798299333
+    start_time: 3.3999999999999773
+- shape: disc
+  radius: 0.3
+  position: [0.273604642513, 3.67536091559]
+  motion:
+    type: orca
+    goal: [14.88851232, 5.45122848525]
+    speed: 1.1961723103994792
+    start_time: 3.3999999999999773
+- shape: disc
+  radius: 0.3
+  position: [0.527215099612, 4.67653877539]
+  motion:
+    type: orca
+    goal: [14.9120844123, 4.29969495164]
+    speed: 1.1647050860304793
+    start_time: 6.199999999999989
+- shape: disc
+  radius: 0.3
+  position: [0.55646974985, 3.83621762059]
+  motion:
+    type: orca
+    goal: [15.1808483573, 3.50519647839]
+    speed: 1.1884077578607595
+    start_time: 6.599999999999966
+- shape: disc
+  radius: 0.3
+  position: [14.9867995262, 3.72213823633]
+  motion:
+    type: orca
+    goal: [0.282865107337, 2.77895470786]
+    speed: 1.3796789301771442
+    start_time: 13.0
+- shape: disc
+  radius: 0.3
+  position: [0.708425559, 3.95363824205]
+  motion:
+    type: orca
+    goal: [14.9430227834, 4.51067021458]
+    speed: 1.1547996869926231
+    start_time: 14.599999999999966
+- shape: disc
+  radius: 0.3
+  position: [0.160374413535, 3.22477121373]
+  motion:
+    type: orca
+    goal: [14.9851158053, 3.62762895564]
+    speed: 1.2382200325827117
+    start_time: 14.599999999999966
+- shape: disc
+  radius: 0.3
+  position: [0.231511620588, 3.17417533619]
+  motion:
+    type: orca
+    goal: [14.9091379008, 3.39350369213]
+    speed: 1.3337977658112579
+    start_time: 21.399999999999977
+- shape: disc
+  radius: 0.3
+  position: [-0.0498802309813, 4.26675989928]
+  motion:
+    type: orca
+    goal: [14.684992559, 4.48799753361]
+    speed: 1.3365410945518197
+    start_time: 21.399999999999977
+- shape: disc
+  radius: 0.3
+  position: [0.403672080262, 3.90757690071]
+  motion:
+    type: orca
+    goal: [14.9091379008, 4.39659083032]
+    speed: 1.3096378678689393
+    start_time: 22.600000000000023
+- shape: disc
+  radius: 0.3
+  position: [0.148798832505, 3.28586812245]
+  motion:
+    type: orca
+    goal: [15.1574867301, 3.72476349413]
+    speed: 1.3059373169040451
+    start_time: 22.600000000000023
+- shape: disc
+  radius: 0.3
+  position: [14.9893251075, 5.5822527153]
+  motion:
+    type: orca
+    goal: [0.542579052615, 8.72707289612]
+    speed: 0.8584530027281311
+    start_time: 34.19999999999999
+- shape: disc
+  radius: 0.3
+  position: [14.7700204633, 3.06152791072]
+  motion:
+    type: orca
+    goal: [0.295282548805, 6.52400428497]
+    speed: 0.9377538854520591
+    start_time: 35.39999999999998
+- shape: disc
+  radius: 0.3
+  position: [14.6708913967, 4.59014392789]
+  motion:
+    type: orca
+    goal: [0.210465109626, 7.04046409155]
+    speed: 0.9881346651278341
+    start_time: 35.80000000000001
+- shape: disc
+  radius: 0.3
+  position: [14.9975332468, 5.39562075192]
+  motion:
+    type: orca
+    goal: [0.294651153476, 7.92350535049]
+    speed: 0.9439084141698012
+    start_time: 35.39999999999998
+- shape: disc
+  radius: 0.3
+  position: [14.9219762724, 4.17654649499]
+  motion:
+    type: orca
+    goal: [0.105232554813, 5.58463931329]
+    speed: 1.1300836917933093
+    start_time: 36.60000000000002
