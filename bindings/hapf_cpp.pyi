@@ -641,6 +641,18 @@ class Scene:
         reach: float,
         max_step: float,
     ) -> float: ...
+    def joint_swept_clearance(
+        self,
+        footprint: Footprint,
+        pose: npt.ArrayLike,
+        velocity: npt.ArrayLike,
+        dt: float,
+        discs_before: npt.ArrayLike,
+        boxes_before: npt.ArrayLike,
+        *,
+        reach: float,
+        max_step: float,
+    ) -> float: ...
     def scan(self, sensor: npt.ArrayLike, params: LidarParams) -> npt.NDArray[np.float64]: ...
     def scan_hits(
         self, sensor: npt.ArrayLike, params: LidarParams

@@ -83,6 +83,25 @@ void bind_scene(py::module_& m) {
           "The least clearance while the shapes move in straight lines from where they were "
           "before to now, the robot standing at pose (sub-steps of at most max_step metres).")
       .def(
+          "joint_swept_clearance",
+          [](const Scene& s, const Footprint& f, const py::handle& pose, const py::handle& velocity,
+             double dt, const py::handle& discs_before, const py::handle& boxes_before, double reach,
+             double max_step) {
+            const Pose2 p = to_pose(pose);
+            const Twist2 v = to_twist(velocity);
+            const auto d = to_discs(discs_before, "discs_before");
+            const auto b = to_boxes(boxes_before, "boxes_before");
+            py::gil_scoped_release release;
+            return s.joint_swept_clearance(f, p, v, dt, d, b, reach, max_step);
+          },
+          py::arg("footprint"), py::arg("pose"), py::arg("velocity"), py::arg("dt"),
+          py::arg("discs_before"), py::arg("boxes_before"), py::kw_only(), py::arg("reach"),
+          py::arg("max_step"),
+          "The least clearance while the robot moves on the arc of (v, w) for dt from pose and "
+          "the shapes move at the same time in straight lines from before to now, checked at "
+          "common instants where no point of the footprint moved more than max_step metres "
+          "relative to any shape since the last check (the end included, the start not).")
+      .def(
           "scan",
           [](const Scene& s, const py::handle& sensor, const LidarParams& params) {
             const Pose2 p = to_pose(sensor, "sensor");

@@ -107,6 +107,55 @@ double Scene::shapes_swept_clearance(const Footprint& footprint, const Pose2& po
   return std::min(sweep(discs_before, discs_), sweep(boxes_before, boxes_));
 }
 
+double Scene::joint_swept_clearance(const Footprint& footprint, const Pose2& pose, const Twist2& velocity,
+                                    double dt, const std::vector<Disc>& discs_before,
+                                    const std::vector<Box>& boxes_before, double reach,
+                                    double max_step) const {
+  check_step(reach, max_step);
+  if (!(std::isfinite(dt) && dt >= 0.0)) throw_invalid("dt", "finite and >= 0", dt);
+  if (!std::isfinite(velocity.v) || !std::isfinite(velocity.w)) {
+    throw std::invalid_argument("Scene.joint_swept_clearance: the velocity must be finite");
+  }
+  if (discs_before.size() != discs_.size() || boxes_before.size() != boxes_.size()) {
+    throw std::invalid_argument("Scene.joint_swept_clearance: the shapes before differ in number from now");
+  }
+  // 1. Sub-steps: a point of the footprint moves at most (|v| + |w| rho) dt, a shape its
+  //    straight line; their sum bounds the relative motion (why both move at once: checking
+  //    the robot against where the shapes end finds overlaps at instants when they were
+  //    elsewhere, and one against where they began misses those they walked into).
+  double shape_travel = 0.0;
+  for (size_t i = 0; i < discs_.size(); ++i) {
+    shape_travel = std::max(shape_travel, std::hypot(discs_[i].x - discs_before[i].x, discs_[i].y - discs_before[i].y));
+  }
+  for (size_t i = 0; i < boxes_.size(); ++i) {
+    shape_travel = std::max(shape_travel, std::hypot(boxes_[i].x - boxes_before[i].x, boxes_[i].y - boxes_before[i].y));
+  }
+  const double robot_travel = (std::abs(velocity.v) + std::abs(velocity.w) * footprint.radius()) * dt;
+  const int steps = std::max(1, static_cast<int>(std::ceil((robot_travel + shape_travel) / max_step)));
+  // 2. At each common instant: the robot on its arc, every shape on its line, and the map.
+  double best = reach;
+  for (int k = 1; k <= steps; ++k) {
+    const double u = static_cast<double>(k) / steps;
+    const Pose2 p = integrate_arc(pose, velocity, dt * u);
+    best = std::min(best, footprint_clearance_to_grid(footprint, p, map_, reach));
+    for (size_t i = 0; i < discs_.size(); ++i) {
+      Disc d = discs_[i];
+      d.x = discs_before[i].x + u * (discs_[i].x - discs_before[i].x);
+      d.y = discs_before[i].y + u * (discs_[i].y - discs_before[i].y);
+      best = std::min(best, footprint_clearance(footprint, p, d));
+    }
+    for (size_t i = 0; i < boxes_.size(); ++i) {
+      Box b = boxes_[i];
+      b.x = boxes_before[i].x + u * (boxes_[i].x - boxes_before[i].x);
+      b.y = boxes_before[i].y + u * (boxes_[i].y - boxes_before[i].y);
+      const double bound = std::hypot(b.x - p.x, b.y - p.y) - 0.5 * std::hypot(b.width, b.height) - footprint.radius();
+      if (bound >= best) continue;
+      best = std::min(best, footprint_clearance(footprint, p, b));
+    }
+  }
+  return best;
+}
+
 void Scene::set_shapes(const ObstacleMotion& motion) { motion.shapes(discs_, boxes_); }
 
 std::vector<double> Scene::scan(const Pose2& sensor, const LidarParams& params,

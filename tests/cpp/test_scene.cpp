@@ -40,6 +40,29 @@ TEST(Scene, ShapesMovingIntoAStandingRobotAreFound) {
   EXPECT_THROW(scene.shapes_swept_clearance(disc, {2.0, 2.0, 0.0}, {}, {}, 1.0, 0.025), std::invalid_argument);
 }
 
+TEST(Scene, TheRobotAndTheShapesAreCheckedAtCommonInstants) {
+  Scene scene(GridMap(OccupancyArray::Zero(40, 40), 0.1));
+  const Footprint disc = Footprint::disc(0.1);
+  // The robot drives from (1, 2) to (2, 2) in 1 s while a disc of 0.1 m walks from
+  // (1.5, 0.5) to (1.5, 2.0): it arrives where the robot was half a second before. The
+  // closest they come: |(1 + u, 2) - (1.5, 0.5 + 1.5 u)| at u = 5.5 / 6.5.
+  scene.set_shapes({{1.5, 2.0, 0.1}}, {});
+  const std::vector<Disc> before = {{1.5, 0.5, 0.1}};
+  const double u = 5.5 / 6.5;
+  const double closest = std::hypot(u - 0.5, 1.5 - 1.5 * u) - 0.2;
+  EXPECT_NEAR(scene.joint_swept_clearance(disc, {1.0, 2.0, 0.0}, {1.0, 0.0}, 1.0, before, {}, 1.0, 0.001),
+              closest, 2e-3);
+  EXPECT_GT(closest, 0.2);
+  // Against where the disc ends, the drive would seem to hit it.
+  EXPECT_LT(scene.swept_clearance(disc, {1.0, 2.0, 0.0}, {1.0, 0.0}, 1.0, 1.0, 0.001), 0.0);
+  // A disc that walks into the robot's way as it gets there is found.
+  scene.set_shapes({{2.0, 2.0, 0.1}}, {});
+  EXPECT_LT(scene.joint_swept_clearance(disc, {1.0, 2.0, 0.0}, {1.0, 0.0}, 1.0, {{2.0, 3.0, 0.1}}, {}, 1.0, 0.01),
+            0.0);
+  EXPECT_THROW(scene.joint_swept_clearance(disc, {1.0, 2.0, 0.0}, {1.0, 0.0}, 1.0, {}, {}, 1.0, 0.01),
+               std::invalid_argument);
+}
+
 TEST(ObstacleMotion, PatrolsLinearMotionAndBounces) {
   OccupancyArray occ = OccupancyArray::Zero(10, 20);
   for (Index r = 0; r < 10; ++r) occ(r, 19) = 1;  // a wall at x in [1.9, 2.0]

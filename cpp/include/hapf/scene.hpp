@@ -50,6 +50,15 @@ class Scene {
                                 const std::vector<Box>& boxes_before, double reach,
                                 double max_step) const;
 
+  /// The least clearance while the robot moves on the arc of `velocity` for `dt` from
+  /// `pose` and, at the same time, the shapes move in straight lines from `discs_before`
+  /// and `boxes_before` (same order and sizes) to where they are now: checked at common
+  /// instants, so that between two checks no point of the footprint moves more than
+  /// `max_step` metres relative to any shape (the end included, the start not).
+  double joint_swept_clearance(const Footprint& footprint, const Pose2& pose, const Twist2& velocity,
+                               double dt, const std::vector<Disc>& discs_before,
+                               const std::vector<Box>& boxes_before, double reach, double max_step) const;
+
   /// The shapes from where the obstacles of `motion` are now.
   void set_shapes(const ObstacleMotion& motion);
 

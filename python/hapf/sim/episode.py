@@ -231,15 +231,16 @@ class Simulation:
         self.step_index += 1
         step = self.step_index
         t_step = time.perf_counter()
-        # 1. The obstacles move; each one's motion against the standing robot.
+        # 1. The obstacles move over the step (ORCA walkers see the robot as it is now).
         x0, y0, yaw0 = robot.pose
         v0 = robot.velocity[0]
         discs_before, boxes_before = world.move_obstacles(
             (x0, y0, v0 * math.cos(yaw0), v0 * math.sin(yaw0), self.radius))
-        clearance = world.scene.shapes_swept_clearance(robot.footprint, robot.pose,
-                                                       discs_before, boxes_before,
-                                                       reach=self.reach, max_step=self.max_step)
-        # 2. Sense and act; the robot's motion against the standing world.
+        # 2. Sense and act; the robot moves over the same step, and the two motions are
+        #    checked together, at common instants. Why together: the robot against where
+        #    the obstacles end would find overlaps at instants when they were elsewhere (a
+        #    walker that crossed the robot's way behind it), the obstacles against a
+        #    standing robot would miss the robot's own approach.
         replans = controller.replans if controller is not None else 0
         changed, self.scan = self._sense(step)
         self.observation = self._observe(step, changed, self.scan)
@@ -249,9 +250,9 @@ class Simulation:
             self.act_times.append(time.perf_counter() - t_act)
         v, w, heading = robot.applied(command, dt)
         x0, y0, _ = robot.pose
-        clearance = min(clearance, world.scene.swept_clearance(
-            robot.footprint, (x0, y0, heading), (v, w), dt, reach=self.reach,
-            max_step=self.max_step))
+        clearance = world.scene.joint_swept_clearance(
+            robot.footprint, (x0, y0, heading), (v, w), dt, discs_before, boxes_before,
+            reach=self.reach, max_step=self.max_step)
         before = robot.position
         robot.move(command, dt)
         self.length += float(np.linalg.norm(robot.position - before))
