@@ -29,6 +29,7 @@ pybind11_add_module(hapf_cpp
   src/bind_local_control.cpp
   src/bind_local_planners.cpp
   src/bind_rasterise.cpp
+  src/bind_people.cpp
 )
 target_include_directories(hapf_cpp PRIVATE src)
 target_link_libraries(hapf_cpp PRIVATE hapf::core)

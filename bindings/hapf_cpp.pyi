@@ -697,6 +697,88 @@ def guard_command(
     mark_speed: float = 0.0,
     movers: Optional[npt.ArrayLike] = None,
 ) -> Tuple[float, float, npt.NDArray[np.float64]]: ...
+class TrackerParams:
+    cluster_gap: float
+    max_width: float
+    min_radius: float
+    gate: float
+    max_missed: int
+    min_hits: int
+    window: int
+    def __init__(
+        self,
+        *,
+        cluster_gap: float = 0.25,
+        max_width: float = 1.0,
+        min_radius: float = 0.1,
+        gate: float = 0.6,
+        max_missed: int = 8,
+        min_hits: int = 3,
+        window: int = 6,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class EvasionParams:
+    horizon: float
+    safe_gap: float
+    patience: float
+    min_mover_speed: float
+    speeds: int
+    headings: int
+    heading_gain: float
+    def __init__(
+        self,
+        *,
+        horizon: float = 2.0,
+        safe_gap: float = 0.4,
+        patience: float = 0.0,
+        min_mover_speed: float = 0.2,
+        speeds: int = 5,
+        headings: int = 16,
+        heading_gain: float = 4.0,
+    ) -> None: ...
+    _parameters: ClassVar[Tuple[Tuple[Any, ...], ...]]
+    def validate(self) -> None: ...
+    def __eq__(self, other: object) -> bool: ...
+
+def scan_clusters(
+    sensor: npt.ArrayLike, ranges: npt.ArrayLike, lidar: LidarParams, *,
+    params: TrackerParams = ..., background: Optional[GridMap] = None,
+) -> npt.NDArray[np.float64]: ...
+
+class PeopleTracker:
+    def __init__(
+        self, *, params: TrackerParams = ..., background: Optional[GridMap] = None
+    ) -> None: ...
+    def update(
+        self, sensor: npt.ArrayLike, ranges: npt.ArrayLike, lidar: LidarParams, t: float
+    ) -> None: ...
+    def tracks(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def updates(self) -> int: ...
+    @property
+    def params(self) -> TrackerParams: ...
+
+def mover_gap(
+    points: npt.ArrayLike, dt: float, radius: float, movers: npt.ArrayLike, *,
+    patience: float = 0.0,
+) -> float: ...
+def evade_movers(
+    grid: GridMap,
+    distance: npt.ArrayLike,
+    threshold: float,
+    state: npt.ArrayLike,
+    command: npt.ArrayLike,
+    dt: float,
+    limits: DiffDriveLimits,
+    *,
+    radius: float,
+    movers: npt.ArrayLike,
+    params: EvasionParams = ...,
+    preferred: Optional[float] = None,
+) -> Tuple[float, float, npt.NDArray[np.float64], float, Optional[float]]: ...
 def summed_repulsion(
     grid: GridMap,
     occupancy: npt.ArrayLike,

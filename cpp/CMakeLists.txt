@@ -39,6 +39,8 @@ add_library(hapf_core STATIC
   src/dwa.cpp
   src/mppi.cpp
   src/rpp.cpp
+  src/people_tracker.cpp
+  src/evasion.cpp
 )
 add_library(hapf::core ALIAS hapf_core)
 target_include_directories(hapf_core PUBLIC

@@ -32,6 +32,7 @@ void bind_local_control(py::module_& m);
 void bind_local_planners(py::module_& m);
 void bind_configuration_space(py::module_& m);
 void bind_obstacle_motion(py::module_& m);
+void bind_people(py::module_& m);
 }  // namespace hapf::py_bind
 
 PYBIND11_MODULE(hapf_cpp, m) {
@@ -71,6 +72,7 @@ PYBIND11_MODULE(hapf_cpp, m) {
   hapf::py_bind::bind_scene(m);
   hapf::py_bind::bind_rasterise(m);
   hapf::py_bind::bind_local_control(m);
+  hapf::py_bind::bind_people(m);
   hapf::py_bind::bind_local_planners(m);
   hapf::py_bind::bind_configuration_space(m);
 }

@@ -41,6 +41,8 @@ add_executable(hapf_tests
   test_dwa.cpp
   test_mppi.cpp
   test_rpp.cpp
+  test_people_tracker.cpp
+  test_evasion.cpp
 )
 target_link_libraries(hapf_tests PRIVATE hapf::core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(hapf_tests DISCOVERY_TIMEOUT 60)

@@ -79,7 +79,7 @@ def test_stub_parameter_classes_match_their_declarations():
     classes = _stub_classes()
     for cls in (hapf_cpp.FieldParams, hapf_cpp.ApfParams, hapf_cpp.AStarParams,
                 hapf_cpp.NavfnParams, hapf_cpp.DiffDriveLimits, hapf_cpp.LidarParams,
-                hapf_cpp.ObstacleLayerParams):
+                hapf_cpp.ObstacleLayerParams, hapf_cpp.TrackerParams, hapf_cpp.EvasionParams):
         node = classes[cls.__name__]
         fields = [(n.target.id, ast.unparse(n.annotation)) for n in node.body
                   if isinstance(n, ast.AnnAssign) and not n.target.id.startswith("_")]

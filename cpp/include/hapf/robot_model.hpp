@@ -46,9 +46,9 @@ inline const Rule finite_non_positive{
     "Smallest speed, m/s: negative allows reversing, 0 forbids it.")                        \
   X(double, max_angular_speed, 2.84, rules::finite_positive, "Largest turn rate, rad/s.")   \
   X(double, max_accel, 2.5, rules::finite_positive,                                        \
-    "Largest rate at which |v| grows, m/s^2.")                                             \
+    "Largest rate at which the speed grows in magnitude, m/s^2.")                          \
   X(double, max_decel, 2.5, rules::finite_positive,                                        \
-    "Largest rate at which |v| shrinks, m/s^2.")                                           \
+    "Largest rate at which the speed shrinks in magnitude, m/s^2.")                        \
   X(double, max_angular_accel, 3.2, rules::finite_positive,                                \
     "Largest change of the turn rate, rad/s^2.")
 

@@ -132,11 +132,14 @@ class Controller:
     #: Metres from an obstacle to which the robot's map must keep its distances exact
     #: (a local planner reads its inflation costs that far).
     map_reach = 0.0
+    #: How the guard evades the people the scans track (:func:`hapf_cpp.evade_movers`).
+    evasion = hapf_cpp.EvasionParams()
 
     def __init__(self) -> None:
         self.replans = 0
         self.latencies: list[float] = []
         self.held = 0  # steps the guard has held the robot still while it would go
+        self.evading: float | None = None  # the heading the guard evades to, or None
         self.path: np.ndarray | None = None  # (row, col) cells of the current plan
         #: The motion the controller intends over the next second, (x, y) points (drawn).
         self.intent: np.ndarray | None = None
@@ -224,6 +227,15 @@ class Controller:
             mark_age=max(1, round(MARK_AGE_SECONDS / obs.dt)), movers=belief.movers,
             radius=planning + belief.resolution,
             mark_speed=self.mark_speed if mark_speed is None else mark_speed)
+        if len(belief.tracks):
+            # A person walking on may meet the robot that brakes: evade
+            # (:func:`hapf_cpp.evade_movers`).
+            cv, cw, points, _, self.evading = hapf_cpp.evade_movers(
+                belief.grid, belief.map.distance, threshold, (*obs.pose, *obs.velocity),
+                (cv, cw), obs.dt, self._limits(obs.robot), radius=planning, movers=belief.tracks,
+                params=self.evasion, preferred=self.evading)
+        else:
+            self.evading = None
         self.intent = np.vstack([obs.pose[:2], points])
         return Command(v=cv, w=cw)
 

@@ -62,6 +62,10 @@ def shape_cells(grid: hapf_cpp.GridMap, spec: ObstacleSpec, position: np.ndarray
                              grid.shape)
 
 
+#: The people tracker's parameters.
+TRACKER = hapf_cpp.TrackerParams()
+
+
 class RobotMap:
     """What the robot believes: its map, its configuration space and what is in them."""
 
@@ -104,7 +108,17 @@ class RobotMap:
         self.map = hapf_cpp.DynamicMap(static, distance_cap=cap)
         self.layer = shapes.ObstacleLayer(self.map)  # the oracle's obstacle cells
         self.costmap = None
+        #: The people the scans track (:class:`hapf_cpp.PeopleTracker`), with the lidar.
+        self.tracker = None
+        #: The tracked people now: (N, 5) discs that move, x, y, vx, vy, radius (metres,
+        #: m/s); the guard evades those that walk.
+        self.tracks = np.zeros((0, 5))
         if self.lidar:
+            # The static map is the tracker's background: the faces of walls and posts (a
+            # wall seen at a grazing angle breaks into person-wide runs) are not people.
+            self.tracker = hapf_cpp.PeopleTracker(
+                params=TRACKER, background=hapf_cpp.GridMap(static, resolution=grid.resolution,
+                                                            origin=grid.origin))
             params = hapf_cpp.ObstacleLayerParams(
                 obstacle_max_range=scenario.costmap.obstacle_max_range,
                 raytrace_max_range=scenario.costmap.raytrace_max_range)
@@ -164,8 +178,11 @@ class RobotMap:
 
     def apply_scan(self, sensor_pose: tuple[float, float, float], ranges: np.ndarray,
                    params: hapf_cpp.LidarParams) -> bool:
-        """A lidar scan into the costmap (clear, then mark); True when the map changed."""
+        """A lidar scan into the costmap (clear, then mark) and the people tracker; True
+        when the map changed."""
         update = self.costmap.update(self.map, sensor_pose, ranges, params)
+        self.tracker.update(sensor_pose, ranges, params, (self.tracker.updates + 1) * self.dt)
+        self.tracks = self.tracker.tracks()[:, 1:6]
         if update.cells_flipped:
             self._follow_cspace()
             return True
