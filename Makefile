@@ -1,6 +1,7 @@
 # make demo: set up everything, then reproduce the paper into results/.
 # make test: set up everything, then run every test: GoogleTest (plain and under
-# ASan/UBSan), the libFuzzer targets, ruff, and pytest (with the Hypothesis fuzzing).
+# ASan/UBSan), the libFuzzer targets, ruff, pytest (with the Hypothesis fuzzing), the
+# documentation build and the wheel check.
 SHELL := /bin/bash
 VENV ?= .venv
 BIN := $(CURDIR)/$(VENV)/bin
@@ -11,12 +12,12 @@ SOURCES := $(shell find cpp bindings python -type f -not -path '*/__pycache__/*'
 export MPLBACKEND := Agg
 export CMAKE_BUILD_PARALLEL_LEVEL ?= 2
 
-.PHONY: demo test test-cpp test-sanitizers test-fuzz test-python lint setup bench bench-cpp clean
+.PHONY: demo test test-cpp test-sanitizers test-fuzz test-python lint setup bench bench-cpp docs test-wheel clean
 
 demo: $(STAMP)
 	$(BIN)/hapf reproduce --out results
 
-test: test-cpp test-sanitizers test-fuzz lint test-python
+test: test-cpp test-sanitizers test-fuzz lint test-python docs test-wheel
 
 setup: $(STAMP)
 
@@ -44,10 +45,20 @@ test-fuzz: $(STAMP)
 	build/fuzz/tests/fuzz/fuzz_replanner -max_total_time=$(FUZZ_SECONDS) -seed=1 -max_len=120 build/fuzz/corpus/replanner 2>&1 | grep -E "^(Done|INFO: -max_total)|ERROR|SUMMARY" ; test $${PIPESTATUS[0]} -eq 0
 
 lint: $(STAMP)
-	$(BIN)/ruff check python tests/python scripts benchmarks
+	$(BIN)/ruff check python tests/python scripts benchmarks docs
 
 test-python: $(STAMP)
 	$(BIN)/python -m pytest
+
+# The documentation site (Sphinx, MyST pages, the gallery run at build time, the reference
+# from the docstrings) into build/docs/html; any warning fails it.
+docs: $(STAMP)
+	$(BIN)/python -m sphinx -W --keep-going -q -b html docs build/docs/html
+
+# The sdist and the wheel (python -m build), the wheel installed into a fresh venv outside
+# the repository: hapf --version, reproduce, simulate and serve must work there.
+test-wheel: $(STAMP)
+	VENV=$(VENV) bash scripts/wheel_check.sh
 
 # Side by side with the peers (installed for the benchmark only, from the bench extra).
 bench: $(STAMP)

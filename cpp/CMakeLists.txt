@@ -55,12 +55,11 @@ target_compile_options(hapf_core PRIVATE
 
 # The x86-64 instruction set: x86-64-v3 (AVX2 and FMA, x86 processors since about 2015)
 # when the machine that builds hapf runs it, else x86-64-v2 (SSE4.2, since about 2009).
-# Why: a source build runs where it is built, and the wider vectors made the field
-# assembly 24 to 32% and the distance transform 9 to 21% faster (hapf_bench at x1 and x8,
-# paired medians of runs alternating with a v2 build). Plain x86-64 (SSE2) lacks even v2's
-# packed integer min/max and blends.
-# -DHAPF_ARCH=x86-64-v2 builds a module for other machines; HAPF_ARCH="" leaves the
-# compiler's default.
+# Why: a source build runs where it is built, and the wider vectors speed up the field
+# assembly and the distance transform (benchmarks/results/ has the measurements). Plain
+# x86-64 (SSE2) lacks even v2's packed integer min/max and blends.
+# -DHAPF_ARCH=x86-64-v2 builds a module for other machines (a wheel to share does);
+# HAPF_ARCH="" leaves the compiler's default.
 # Why PUBLIC: Eigen aligns and lays out its fixed-size types by the instruction set, so
 # every target that includes it beside hapf_core (tests, bindings, benchmarks) must be
 # compiled with the same -march; the tests crashed when only hapf_core was.

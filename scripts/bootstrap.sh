@@ -33,4 +33,4 @@ fi
 # Build tools in the venv (CMake and Ninja from PyPI: Debian 12 may have neither), then
 # hapf itself without build isolation so that rebuilds reuse build/ and need no download.
 "$VENV/bin/python" -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" "cmake>=3.25" ninja
-"$VENV/bin/python" -m pip install -q --no-build-isolation ".[test,gym,crowds]"
+"$VENV/bin/python" -m pip install -q --no-build-isolation ".[test,gym,crowds,docs]"

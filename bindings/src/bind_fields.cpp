@@ -6,7 +6,8 @@
 namespace hapf::py_bind {
 void bind_fields(py::module_& m) {
   bind_params<FieldParams>(m, "FieldParams",
-                           "Potential-field parameters: U_att = 1/2 xi |x - goal|^2 (cells), "
+                           "Potential-field parameters: U_att = 1/2 xi r^2 with r the distance "
+                           "to the goal (cells), "
                            "U_rep = 1/2 eta (1/rho - 1/rho0)^2 where rho <= rho0 else 0, with rho = "
                            "d / distance_scale + distance_offset and d the obstacle distance in "
                            "cells. Defaults are the paper's Table 2.")

@@ -38,6 +38,17 @@ void bind_parallel(py::module_& m) {
   m.def(
       "get_num_threads", []() { return num_threads(1 << 30, 1); },
       "Threads that one call's grid passes use at most.");
+  m.def(
+      "set_contention_window", [](double seconds) { set_contention_window(seconds); },
+      py::arg("seconds"),
+      "Seconds (default 0.02) for which, once a grid pass finds the thread pool busy with "
+      "another caller's, every pass runs on its caller's thread, so that concurrent callers "
+      "each keep a core; 0 turns it off. ValueError on a negative or non-finite value.");
+  m.def("get_contention_window", []() { return contention_window(); },
+        "The contention window, seconds (set_contention_window).");
+  m.def(
+      "clear_contention", []() { clear_contention(); },
+      "Ends the current contention window at once: the next grid pass may use the pool.");
 }
 
 }  // namespace hapf::py_bind

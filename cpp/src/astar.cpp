@@ -83,14 +83,10 @@ AStarPlanner::AStarPlanner(OccupancyMap occupancy, FieldMap potential, const ASt
   require_memory(rows_, cols_, 16.0, "AStarPlanner");  // a Node: g (8), stamp (4), move (1), padding
   // Why huge pages: an expansion reads three rows of nodes and of the potential, and at
   // 2400 columns a row of g was 19 KB, so the search's region of map 1 at x4 spans more
-  // 4 KiB pages than the TLB holds. With 2 MiB pages BM_AStarOneShot/4 took 12.7-12.9 ms
-  // against 13.0-13.9 ms (best of 5, 8 rounds with the binaries alternating, two runs),
-  // and plan_astar there 1.07x-1.09x pyastar2d's time against 1.13x-1.16x. Why only up
-  // to 4 Mi cells (64 MiB of state, kept as the thread's spare): a huge page commits
-  // 2 MiB where the search touches a cell, and the kernel may compact memory to find it.
-  // At x8 (15.4 M cells) huge pages raised a plan_hybrid's peak resident memory from
-  // 10.6 to 18.8 bytes per cell (make bench) for no clear gain (BM_HybridEndToEnd/8,
-  // 6 alternating rounds: medians 59.8 ms with them, 61.9 ms without; paired 1.03).
+  // 4 KiB pages than the TLB holds; 2 MiB pages cut the misses. Why only up to 4 Mi
+  // cells (64 MiB of state, kept as the thread's spare): a huge page commits 2 MiB where
+  // the search touches a cell, and the kernel may compact memory to find it; on the
+  // largest maps that nearly doubled a plan's resident memory for no clear gain.
   constexpr Index kHugeCells = Index{4} << 20;
   const auto n = static_cast<size_t>(rows_ * cols_);
   const bool huge = rows_ * cols_ <= kHugeCells;
@@ -203,10 +199,8 @@ AStarPlanner::SearchEnd AStarPlanner::search(const GridGraph& graph, Index start
     }
     // Why two rows away: the cells expanded next are mostly this one's neighbours, whose
     // own neighbours lie up to two rows off, and a step to a new row misses the cache in
-    // every array the search reads there (occupancy, nodes, potential). Best of 5 in
-    // 5 and 6 rounds with the binaries alternating: BM_AStarOneShot/4 11.7-12.3 ms
-    // against 13.0-13.6 ms, BM_AStar/8/1/1 (with the bound) 21.1 against 22.2-22.5 ms;
-    // at x1 0.65 against 0.62-0.64 ms, within the noise.
+    // every array the search reads there (occupancy, nodes, potential). It pays on maps
+    // larger than the cache; on small ones it costs nothing measurable.
     if (r >= 2) {
       const Index ahead = cur - 2 * cols;
       prefetch(occ + ahead);

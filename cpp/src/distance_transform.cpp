@@ -274,10 +274,8 @@ class RowEnvelope {
   // row[q] = sqrt((q - v)^2 + f) for q in [begin, end), as the scalar loop computes it:
   // q - v and its square are integers below 2^53, hence exact, so the packed lanes
   // round exactly as the scalar code does. Why four lanes where AVX is there: the square
-  // roots were a fifth of a band's time at x8 in perf, the stores waiting on vsqrtpd of
-  // two lanes. With four, best of 5 in 6 alternating rounds, two runs:
-  // BM_DistanceTransform/8 35.4-37.2 against 39.7-42.6 ms, /1 0.83-0.85 against 0.90-0.91
-  // ms; BM_HybridEndToEnd/8 42.0-43.2 against 46.5-51.0 ms.
+  // roots are a large share of a band's time, the stores waiting on vsqrtpd, and four
+  // lanes halve the square roots' count.
   static void write_segment(double* row, Index begin, Index end, double v, double f) {
     Index q = begin;
 #if defined(__AVX__)

@@ -58,12 +58,10 @@ HybridResult plan_hybrid(OccupancyView occupancy, const Cell& start, const Cell&
     // the bands from the goal's toward the start's, then those beyond the goal, then
     // those beyond the start; both finish the rest. Why: the search is a third of a plan
     // at x8 and ran on one core while the other idled. Why from the goal: the search
-    // reaches the bands between start and goal last near the goal. The pool thread used
-    // to start at the band farthest from the start, outside the search's rows at x8, so
-    // the search computed 30 to 59 of the 119 bands itself and ended 2 to 13 ms after the
-    // pool thread ran out of bands (traced in BM_HybridEndToEnd/8); from the goal both
-    // ended within 0.1 ms of each other. The metrics read the whole transform, so they
-    // come after it.
+    // reaches the bands between start and goal last near the goal, so both threads run
+    // out of bands at about the same time (started from the band farthest from the start,
+    // the pool thread worked outside the search's rows and the search waited on its own
+    // bands). The metrics read the whole transform, so they come after it.
     BandedDistanceTransform bands(occupancy, distance);
     AStarParams search_params = astar_params;
     search_params.compute_metrics = false;

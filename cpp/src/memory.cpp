@@ -56,26 +56,16 @@ std::string megabytes(double bytes) {
 
 }  // namespace
 
-// Why huge pages: a fresh block costs a page fault per 4 KiB on first touch, and on this
-// project's VM a fault costs about 3 us: a memset of a fresh 30.7 MB mapping took 21 to
-// 25 ms in 4 KiB pages and 3.3 to 4.6 ms with this hint (best and mean of 15). A
-// field of a 3200 x 4800 map is 123 MB, 30 000 faults, and hapf_bench's end-to-end plan
-// there spent 37% of its CPU time in the kernel. With transparent huge pages in
-// "madvise" mode (Debian's and Ubuntu's default) only this hint gets 2 MiB pages. The
-// cost: the kernel may first compact memory to find them. Measured on the x8 hybrid from
-// Python: 104 to 117 ms per plan with the hint against 130 to 137 ms without, but a fresh
-// process's first plan took 117 to 439 ms against 160 to 171 ms.
-// Why from 2 MiB (it was from 32 MiB, glibc's largest mmap threshold): blocks below that
-// came from glibc's heap, warm once recycled, and advising them made repeated plans at
-// 1600 x 2400 slower (median 59 ms against 40 ms). Since then the field pool
-// (field_pool.hpp) recycles released fields itself, and what still meets fresh memory is
-// a result kept while the next call runs (a list of plans) and a process's first calls.
-// With the hint, at 1600 x 2400 from Python (16 calls a batch, kept in a list), a
-// plan_hybrid call took 150 to 330 faults instead of 2800 to 3750 and 10.3 to 13.9 ms
-// instead of 13.8 to 17.7, a distance transform 8.1 to 10.0 ms instead of 10.7 to 14.2,
-// and a process's first plan 15 to 23 ms instead of 28 to 75; calls whose results were
-// dropped stayed as they were, and navfn's search there (hapf_bench BM_Navfn/4) took
-// 0.87 of its time (fewer TLB misses in its field). And only arrays that are filled
+// Why huge pages: a fresh block costs a page fault per 4 KiB on first touch, and a field
+// of a 3200 x 4800 map is 123 MB, 30 000 faults, which otherwise dominate a plan's time
+// in the kernel. With transparent huge pages in "madvise" mode (Debian's and Ubuntu's
+// default) only this hint gets 2 MiB pages. The cost: the kernel may first compact
+// memory to find them, which can slow a fresh process's first plan.
+// Why from 2 MiB: smaller blocks come from glibc's heap, warm once recycled, and advising
+// them slowed repeated plans. The field pool (field_pool.hpp) recycles released fields
+// itself; what still meets fresh memory is a result kept while the next call runs and a
+// process's first calls, which the hint serves with far fewer faults (and fewer TLB
+// misses for the searches that read the field). And only arrays that are filled
 // completely: for a sparse one a huge page would commit memory never used (the A* state
 // takes zeroed_block instead, astar.cpp says when).
 void advise_huge_pages(void* data, std::size_t bytes) {

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <mutex>
 #include <pthread.h>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -240,19 +242,42 @@ namespace {
 
 // Until when loops run serially because callers met at the pool: steady-clock ticks.
 std::atomic<std::int64_t> g_contended_until{0};
+// The window's length, steady-clock ticks.
+std::atomic<std::int64_t> g_window_ticks{
+    std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::milliseconds(20))
+        .count()};
 
 std::int64_t now_ticks() { return std::chrono::steady_clock::now().time_since_epoch().count(); }
 
 }  // namespace
+
+void set_contention_window(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0.0) {
+    throw std::invalid_argument("contention window must be finite and >= 0 seconds, got " +
+                                std::to_string(seconds));
+  }
+  g_window_ticks.store(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(seconds))
+                           .count(),
+                       std::memory_order_relaxed);
+}
+
+double contention_window() {
+  return std::chrono::duration<double>(
+             std::chrono::steady_clock::duration(g_window_ticks.load(std::memory_order_relaxed)))
+      .count();
+}
+
+void clear_contention() { g_contended_until.store(0, std::memory_order_relaxed); }
 
 void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>& body) {
   const int threads = num_threads(n, grain);
   // Why a window: independent calls from two Python threads take turns at the pool, so
   // the one holding it spreads its loop over the cores that the other needs, and the
   // workers' spin after each round takes more. Once a loop finds the pool busy, every
-  // loop runs on its caller's thread for the next 20 ms (renewed while callers keep
-  // meeting): concurrent callers then each get a core, and a lone caller gets the pool
-  // back 20 ms after the others stop.
+  // loop runs on its caller's thread for the window (20 ms unless set; renewed while
+  // callers keep meeting): concurrent callers then each get a core, and a lone caller
+  // gets the pool back a window after the others stop.
   if (threads <= 1 || t_in_task || now_ticks() < g_contended_until.load(std::memory_order_relaxed)) {
     body(0, n);
     return;
@@ -261,9 +286,8 @@ void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>&
   const Index pieces =
       std::max<Index>(threads, std::min<Index>(Index{4} * threads, n / std::max<Index>(1, grain)));
   if (!Pool::instance().try_run(threads, n, pieces, body)) {
-    const auto window = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-        std::chrono::milliseconds(20));
-    g_contended_until.store(now_ticks() + window.count(), std::memory_order_relaxed);
+    g_contended_until.store(now_ticks() + g_window_ticks.load(std::memory_order_relaxed),
+                            std::memory_order_relaxed);
     body(0, n);
   }
 }

@@ -18,7 +18,7 @@ EXAMPLES = {
     "plan": "example: hapf plan map2 --method hybrid --cost-model additive --plot plan.png\n"
             "         hapf plan maps/narrow.yaml --start 20,10 --goal 80,140 --json",
     "fields": "example: hapf fields map1 --preset table1 --out results/fields",
-    "scenarios": "example: hapf scenarios ../shared/benchmarks/movingai/scen/arena2.map.scen",
+    "scenarios": "example: hapf scenarios maps/map2.scen",
     "study": "example: hapf study --out study --pairs 5",
     "benchmark crowds": "example: hapf benchmark crowds --dataset biwi_eth.txt --episodes 10 "
                         "--methods hybrid+apf,navfn+dwa --reactive orca --out eth",
@@ -188,8 +188,10 @@ def _plan(args: argparse.Namespace) -> int:
                    goal_xy=list(grid.cell_to_world(plan.goal)))
         print(json.dumps(row))
     else:
-        length = "-" if row["path_length"] is None else f"{row['path_length']:.2f}"
-        clearance = "-" if row["min_clearance"] is None else f"{row['min_clearance']:.2f}"
+        length = ("-" if row["path_length"] is None else
+                  f"{row['path_length_m']:.2f} m ({row['path_length']:.2f} cells)")
+        clearance = ("-" if row["min_clearance"] is None else
+                     f"{row['min_clearance_m']:.2f} m ({row['min_clearance']:.2f} cells)")
         moved = ""
         if plan.start_snapped:
             moved += f", start snapped to {plan.start}"
@@ -199,7 +201,7 @@ def _plan(args: argparse.Namespace) -> int:
             moved += (f", smoothed: turning {plan.smoothing.before.smoothness:.1f} -> "
                       f"{plan.smoothing.after.smoothness:.1f} rad")
         print(f"{row['variant']} on {args.map} {plan.requested_start} -> {plan.requested_goal}: "
-              f"{row['status']}{moved}, length {length} cells, min clearance {clearance}, "
+              f"{row['status']}{moved}, length {length}, min clearance {clearance}, "
               f"{row['time_ms']:.1f} ms")
     return 0 if row["reached"] else 1
 
@@ -335,6 +337,7 @@ def _benchmark_crowds(args: argparse.Namespace) -> int:
 def _simulate(args: argparse.Namespace) -> int:
     from hapf import sim
 
+    args.scenario = _scenario_file(args.scenario)
     scenario = sim.load_scenario(args.scenario, seed=args.seed)
     episode = sim.run_episode(scenario, args.method, record_plans=not args.no_animation)
     for path in sim.write_episode(episode, scenario, args.out, animation=not args.no_animation):
@@ -358,6 +361,33 @@ def _serve(args: argparse.Namespace) -> int:
     return 0
 
 
+def _version() -> str:
+    """The installed distribution's version (its metadata), else the module's."""
+    import importlib.metadata
+
+    try:
+        return importlib.metadata.version("hapf")
+    except importlib.metadata.PackageNotFoundError:
+        import hapf_cpp
+
+        return hapf_cpp.__version__
+
+
+def _scenario_file(name: str) -> str:
+    """A scenario file, or the name of a shipped scenario (``tb3_house_walkers``)."""
+    from hapf.sim.study import SHIPPED
+
+    path = Path(name)
+    if path.exists() or path.suffix:
+        return name
+    shipped = SHIPPED / f"{name}.yaml"
+    if shipped.is_file():
+        return str(shipped)
+    names = sorted(p.stem for p in SHIPPED.glob("*.yaml") if not p.stem.endswith("_map"))
+    raise UserError(f"no scenario file {name!r}, and no shipped scenario of that name "
+                    f"(shipped: {', '.join(names)})")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser for ``hapf`` and its subcommands."""
     from hapf import builtin_maps, planners, sweeps
@@ -368,6 +398,8 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="Cells are ROW,COL. Maps are a built-in name ("
         + ", ".join(builtin_maps.BUILTIN_NAMES) + ") or a file (.yaml, .png/.pgm, .map, .npy).",
     )
+    parser.add_argument("--version", action="version", version=f"hapf {_version()}",
+                        help="print the version in the package's metadata and exit")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     fmt = argparse.RawDescriptionHelpFormatter
 
@@ -539,15 +571,18 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("simulate", help="run a method on a scenario of moving and hidden "
                        "obstacles", epilog=EXAMPLES["simulate"], formatter_class=fmt,
                        description="Simulate a robot on a scenario file (the format is in the "
-                                   "README) and write summary.json, steps.csv, obstacles.csv "
+                                   "documentation's simulator page) and write summary.json, "
+                                   "steps.csv, obstacles.csv "
                                    "and animation.gif (and animation.mp4 where ffmpeg is "
                                    "installed). Exit status 0 when it reached the goal. "
-                                   "A method is issue 14's name or <global>+<local>: a "
+                                   "A method is a single name (apf, apf+<escape>, hybrid-replan, "
+                                   "hybrid-dstar) or <global>+<local>: a "
                                    "global planner (hybrid, navfn, astar, dstar) and a "
                                    "local planner (apf, dwa, mppi, rpp, pure_pursuit); "
                                    "hybrid+apf is the paper's layered form, navfn+mppi "
                                    "Nav2's default stack.")
-    p.add_argument("scenario", help="a scenario YAML file (maps/scenarios/ has the shipped "
+    p.add_argument("scenario", help="a scenario YAML file, or a shipped scenario's name "
+                   "(tb3_house_walkers; maps/scenarios/ has the shipped "
                    "ones)")
     p.add_argument("--method", choices=tuple(METHODS), default="hybrid+apf",
                    help="; ".join(f"{m}: {summary(m)}" for m in METHODS))
@@ -559,7 +594,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("serve", help="the playground in the browser: draw a map, plan, compare, "
                        "simulate", epilog=EXAMPLES["serve"], formatter_class=fmt,
                        description="Start the local web app (needs pip install 'hapf[web]'): the "
-                                   "page at / and the JSON API under /api (see the README).")
+                                   "page at / and the JSON API under /api (see the documentation).")
     p.add_argument("--host", default="127.0.0.1",
                    help="address to bind (default 127.0.0.1, this machine only)")
     p.add_argument("--port", type=int, default=8765, help="port (default 8765)")

@@ -39,6 +39,14 @@ class Plan:
     method: str
     result: Any  # the planner's own result (cost, metrics, counters), or None if none ran
     smoothing: hapf_cpp.SmoothResult | None = None  # with smooth=True: before/after metrics
+    resolution: float = 1.0  # the map's metres per cell
+
+    @property
+    def metrics(self) -> dict[str, Any] | None:
+        """The planner's path metrics in cells and, beside each length, metres
+        (:func:`metrics_dict`); None when no planner ran or it reports none."""
+        metrics = getattr(self.result, "metrics", None)
+        return None if metrics is None else metrics_dict(metrics, self.resolution)
 
     @property
     def start_snapped(self) -> bool:
@@ -56,12 +64,38 @@ class Plan:
         return self.status == hapf_cpp.PlanStatus.REACHED
 
     def to_dict(self) -> dict[str, Any]:
-        """The plan as plain data (JSON-ready): status, cells, metres."""
+        """The plan as plain data (JSON-ready): status, cells, metres, and the metrics with
+        their metres forms (``path_length_m``, ``min_clearance_m``, ``mean_clearance_m``)."""
         return {"status": self.status.name, "method": self.method,
                 "start": list(self.start), "goal": list(self.goal),
                 "requested_start": list(self.requested_start),
                 "requested_goal": list(self.requested_goal),
-                "path": np.asarray(self.path).tolist(), "path_xy": self.path_xy.tolist()}
+                "resolution": self.resolution,
+                "path": np.asarray(self.path).tolist(), "path_xy": self.path_xy.tolist(),
+                "metrics": self.metrics}
+
+
+#: The path metrics that are lengths (cells), each with a metres form named ``<name>_m``
+#: (``length``'s is ``path_length_m``).
+METRE_NAMES = {"length": "path_length_m", "min_clearance": "min_clearance_m",
+               "mean_clearance": "mean_clearance_m"}
+
+
+def metrics_dict(metrics: Any, resolution: float) -> dict[str, Any]:
+    """hapf_cpp.PathMetrics as plain data: every metric as the planner gives it (lengths
+    in cells), each length's metres form beside it (cells times ``resolution``), and
+    None for a value JSON cannot hold (inf, NaN)."""
+    def finite(value: Any) -> Any:
+        return None if isinstance(value, float) and not np.isfinite(value) else value
+
+    out: dict[str, Any] = {}
+    for name in ("length", "min_clearance", "mean_clearance", "potential_cost", "smoothness",
+                 "collision_free"):
+        value = getattr(metrics, name)
+        out[name] = finite(value)
+        if name in METRE_NAMES:
+            out[METRE_NAMES[name]] = finite(value * resolution)
+    return out
 
 
 def _cell(grid: hapf_cpp.GridMap, cell: Any, xy: Any, what: str) -> Cell:
@@ -211,4 +245,5 @@ def plan(
         path = np.asarray(smoothing.path)
     return Plan(status=status, path=path, path_xy=grid.cells_to_world(path.reshape(-1, 2)),
                 start=used_start, goal=used_goal, requested_start=first, requested_goal=last,
-                method=method, result=result, smoothing=smoothing)
+                method=method, result=result, smoothing=smoothing,
+                resolution=float(grid.resolution))

@@ -23,7 +23,8 @@ Cell = tuple[int, int]
 
 #: Columns of a result row, in order.
 COLUMNS = ("map", "method", "variant", "start", "goal", "status", "reached", "path_length",
-           "min_clearance", "mean_clearance", "smoothness", "potential_cost", "collision_free",
+           "min_clearance", "mean_clearance", "path_length_m", "min_clearance_m",
+           "mean_clearance_m", "smoothness", "potential_cost", "collision_free",
            "iterations", "escapes", "escape_steps", "expansions", "time_ms", "params")
 
 
@@ -92,6 +93,10 @@ def run(
         "path_length": metrics.length if metrics else None,
         "min_clearance": metrics.min_clearance if metrics else None,
         "mean_clearance": metrics.mean_clearance if metrics else None,
+        # The same lengths in metres: cells times the map's resolution.
+        "path_length_m": metrics.length * grid.resolution if metrics else None,
+        "min_clearance_m": metrics.min_clearance * grid.resolution if metrics else None,
+        "mean_clearance_m": metrics.mean_clearance * grid.resolution if metrics else None,
         "smoothness": metrics.smoothness if metrics else None,
         "potential_cost": metrics.potential_cost if metrics else None,
         "collision_free": metrics.collision_free if metrics else None,

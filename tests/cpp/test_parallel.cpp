@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -32,7 +33,7 @@ TEST(ParallelFor, CoversTheRangeOnceForEveryThreadCount) {
 // More chunks than threads (up to 4 a thread), each of at least the grain but the last,
 // disjoint and covering the range; with as many threads as the range allows, one each.
 TEST(ParallelFor, SplitsIntoChunksOfAtLeastTheGrain) {
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // past any contention window
+  clear_contention();  // start from a pool no caller met at
   set_num_threads(2);
   // (n, grain, chunks): 4 a thread where the grain allows, else n / grain, at least 2.
   for (const auto& [n, grain, want] :
@@ -106,8 +107,57 @@ std::vector<std::thread::id> chunk_threads() {
   return ids;
 }
 
+// The chunks a loop of n items ran as, when another thread holds the pool or not.
+size_t chunks_of(Index n) {
+  std::atomic<size_t> chunks{0};
+  parallel_for(n, 1, [&](Index, Index) { ++chunks; });
+  return chunks.load();
+}
+
+TEST(ParallelFor, TheContentionWindowIsSettableAndClearable) {
+  set_num_threads(2);
+  clear_contention();
+  const double before = contention_window();
+  EXPECT_DOUBLE_EQ(before, 0.02);
+  // Another thread holds the pool with a loop that waits: this loop finds it busy, runs
+  // on this thread in one piece and opens the window.
+  const auto contend = [] {
+    std::atomic<bool> holding{false}, release{false};
+    std::thread other([&] {
+      parallel_for(2, 1, [&](Index b, Index) {
+        if (b == 0) {
+          holding = true;
+          wait_for(release);
+        }
+      });
+    });
+    wait_for(holding);
+    const size_t met = chunks_of(1000);
+    release = true;
+    other.join();
+    return met;
+  };
+  set_contention_window(3600.0);
+  EXPECT_EQ(contend(), 1u);
+  // An hour's window: every loop after it runs in one piece on its caller...
+  EXPECT_EQ(chunks_of(1000), 1u);
+  EXPECT_EQ(chunks_of(1000), 1u);
+  // ...until it is cleared: the pool's chunks again (4 a thread).
+  clear_contention();
+  EXPECT_EQ(chunks_of(1000), 8u);
+  // A window of 0: contention leaves the next loop on the pool.
+  set_contention_window(0.0);
+  EXPECT_EQ(contend(), 1u);
+  EXPECT_EQ(chunks_of(1000), 8u);
+  EXPECT_THROW(set_contention_window(-1.0), std::invalid_argument);
+  EXPECT_THROW(set_contention_window(std::nan("")), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(contention_window(), 0.0);  // unchanged by the refusals
+  set_contention_window(before);
+  set_num_threads(0);
+}
+
 TEST(RunBoth, RunsBothBesideEachOtherOrInTurn) {
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // past any contention window
+  clear_contention();  // start from a pool no caller met at
   set_num_threads(2);
   std::thread::id first_on;
   std::thread::id second_on;
@@ -146,7 +196,7 @@ TEST(RunBoth, RunsBothBesideEachOtherOrInTurn) {
 // AddressSanitizer a late worker reading the returned loop's task would also be caught
 // touching the freed counts.
 TEST(ParallelFor, ALateWorkerNeverRunsAClosedRound) {
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // past any contention window
+  clear_contention();  // start from a pool no caller met at
   set_num_threads(2);
   static std::atomic<int> running_loop{-1};
   std::atomic<int> strays{0};
@@ -168,7 +218,7 @@ TEST(ParallelFor, ALateWorkerNeverRunsAClosedRound) {
 // A loop inside a task runs on its own thread, and is not taken for a second caller: the
 // next loop still gets the pool.
 TEST(RunBoth, ALoopInsideATaskLeavesThePoolToTheNextLoop) {
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  clear_contention();  // start from a pool no caller met at
   set_num_threads(2);
   std::vector<std::thread::id> inner;
   run_both([&] { inner = chunk_threads(); }, [] {});

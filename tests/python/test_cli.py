@@ -41,6 +41,23 @@ def test_plan_on_every_shipped_map(repo, tmp_path, name, capsys):
     assert json.loads(capsys.readouterr().out)["path"] == row["path"]
 
 
+def test_plan_leads_with_metres_on_a_metric_map(repo, capsys):
+    # hall_map is a ROS map at 0.05 m a cell: metres first, cells beside them, in the line
+    # and in the JSON.
+    path = str(repo / "maps" / "scenarios" / "hall_map.yaml")
+    where = ["--start-xy", "1.5,5.0", "--goal-xy", "12.5,5.0"]
+    assert main(["plan", path, *where, "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)
+    assert row["path_length_m"] == pytest.approx(row["path_length"] * 0.05)
+    assert row["min_clearance_m"] == pytest.approx(row["min_clearance"] * 0.05)
+    assert row["mean_clearance_m"] == pytest.approx(row["mean_clearance"] * 0.05)
+    assert main(["plan", path, *where]) == 0
+    line = capsys.readouterr().out
+    assert (f"length {row['path_length_m']:.2f} m ({row['path_length']:.2f} cells), "
+            f"min clearance {row['min_clearance_m']:.2f} m ({row['min_clearance']:.2f} cells)"
+            ) in line
+
+
 def test_plan_apf_trapped_exits_1(capsys):
     assert main(["plan", "map2", "--method", "apf"]) == 1
     out = capsys.readouterr().out

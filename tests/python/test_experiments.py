@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import csv
 import json
+from pathlib import Path
 
 import pytest
 
@@ -115,41 +116,85 @@ def test_dask_engine_needs_a_scheduler():
         list(experiments.sweep(tasks, engine="spark"))
 
 
-def test_interrupted_sweep_resumes_without_redoing_or_duplicating_rows(tmp_path):
+def test_a_killed_sweep_resumes_without_redoing_or_duplicating_rows(tmp_path, monkeypatch):
+    """A sweep killed while its tasks wait at a gate (so that the kill always lands
+    mid-sweep, after exactly the open tasks) resumes from its journal."""
     import os
     import signal
     import subprocess
     import sys
     import time
 
-    out = tmp_path / "sweep.csv"
-    args = [sys.executable, "-m", "hapf", "sweep", "--maps", "maze", "narrow", "--methods",
-            "hybrid", "--param", "potential_weight=" + ",".join(str(i / 10) for i in range(30)),
-            "--workers", "1", "--quiet", "--out", str(out)]
-    journal = experiments.journal_path(out)
-    child = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 60
-    while time.time() < deadline:
-        if journal.is_file() and journal.read_text().count("\n") >= 5:
+    from gated_tasks import OPEN
+    from hapf import sweeps
+
+    journal = tmp_path / "rows.jsonl"
+    gate = tmp_path / "gate"
+    here = Path(__file__).resolve().parent
+    env = {**os.environ, "HAPF_TEST_GATE": str(gate),
+           "PYTHONPATH": os.pathsep.join([str(here), os.environ.get("PYTHONPATH", "")])}
+    code = ("import sys; from gated_tasks import gated_row; from hapf import sweeps; "
+            "sweeps.journaled_sweep(list(range(10)), sys.argv[1], task_key=str, "
+            "row_key=lambda r: str(r['task']), workers=1, runner=gated_row)")
+    child = subprocess.Popen([sys.executable, "-c", code, str(journal)], env=env,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        if journal.is_file() and journal.read_text().count("\n") >= OPEN:
             break
+        assert child.poll() is None, child.stderr.read().decode()
         time.sleep(0.02)
+    time.sleep(0.2)  # the next task is at the gate: no row can come now
     os.kill(child.pid, signal.SIGKILL)  # no chance to clean up
     child.wait()
-    assert not out.exists(), "the final CSV appears only once the sweep is complete"
-    before = {experiments.row_key(r): r for r in
-              (json.loads(line) for line in journal.read_text().splitlines() if line.endswith("}"))}
-    assert 5 <= len(before) < 60
+    before = list(sweeps.read_journal(journal))
+    assert [r["task"] for r in before] == list(range(OPEN))
+    gate.touch()
+    monkeypatch.setenv("HAPF_TEST_GATE", str(gate))
+    from gated_tasks import gated_row
+
+    rows = sweeps.journaled_sweep(list(range(10)), journal, task_key=str,
+                                       row_key=lambda r: str(r["task"]), resume=True,
+                                       workers=1, runner=gated_row)
+    assert [r["task"] for r in rows] == list(range(10))
+    assert rows[:OPEN] == before  # kept, not redone (the killed process's rows)
+    assert all(r["pid"] != child.pid for r in rows[OPEN:])
+    journaled = [r["task"] for r in sweeps.read_journal(journal)]
+    assert sorted(journaled) == list(range(10))  # each row once
+
+
+def test_the_command_line_resumes_a_sweep_from_its_journal(tmp_path):
+    """hapf sweep --resume keeps the rows of a journal a killed run left and runs the rest."""
+    import subprocess
+    import sys
+
+    out = tmp_path / "sweep.csv"
+    weights = [str(i / 10) for i in range(6)]
+    args = [sys.executable, "-m", "hapf", "sweep", "--maps", "maze", "narrow", "--methods",
+            "hybrid", "--param", "potential_weight=" + ",".join(weights), "--workers", "1",
+            "--quiet", "--out", str(out)]
+    # The journal a run killed after its first four rows leaves (a last line cut short).
+    first = subprocess.run([*args[:10], "potential_weight=" + ",".join(weights[:2]),
+                            *args[11:]], capture_output=True, text=True)
+    assert first.returncode == 0, first.stderr
+    finished = json.loads(out.with_suffix(".json").read_text())
+    assert len(finished) == 4
+    journal = experiments.journal_path(out)
+    journal.write_text("".join(json.dumps(r) + "\n" for r in finished) + '{"map": "ma')
+    out.unlink()
     done = subprocess.run([*args, "--resume"], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     rows = json.loads(out.with_suffix(".json").read_text())
     keys = [experiments.row_key(r) for r in rows]
-    assert len(rows) == 60 and len(set(keys)) == 60
+    assert len(rows) == 12 and len(set(keys)) == 12
+    kept = {experiments.row_key(r): r for r in finished}
     for row in rows:  # rows finished before the kill were kept, not redone
-        if experiments.row_key(row) in before:
-            assert row["time_ms"] == before[experiments.row_key(row)]["time_ms"]
+        if experiments.row_key(row) in kept:
+            assert row["time_ms"] == kept[experiments.row_key(row)]["time_ms"]
+    assert sum(experiments.row_key(r) in kept for r in rows) == 4
     assert not journal.exists()
     with open(out) as f:
-        assert len(list(csv.DictReader(f))) == 60
+        assert len(list(csv.DictReader(f))) == 12
 
 
 def test_expanded_cells_are_recorded_only_when_asked():

@@ -62,6 +62,7 @@ def test_the_evasion_swerves_from_a_walker_coming_head_on():
         grid, distance, 6.0, state, (0.5, 0.0), 0.1, limits, radius=0.3, movers=walker,
         preferred=-math.pi / 2)
     assert heading is not None and heading < 0 and w < 0
+    assert 0.0 <= v <= limits.max_speed
     assert gap == pytest.approx(hapf_cpp.mover_gap(points, 0.1, 0.3, walker))
     # Going on, the robot meets the walker.
     _, _, ahead, _, none = hapf_cpp.evade_movers(

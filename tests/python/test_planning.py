@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import hapf
+import hapf.runs
 from hapf import planners
 
 S = hapf.PlanStatus
@@ -180,3 +182,27 @@ def test_a_nav2_costmap_image_is_a_cost_grid(tmp_path):
     with pytest.raises(ValueError, match="8-bit grey"):
         Image.new("RGB", (3, 3)).save(tmp_path / "rgb.png")
         maps.load_costmap(tmp_path / "rgb.png")
+
+
+def test_lengths_come_in_metres_beside_cells_on_a_metric_map():
+    # A ROS map at 0.05 m a cell: every length's metres form is the cells times 0.05.
+    repo = Path(__file__).resolve().parents[2]
+    grid = hapf.load_map(repo / "maps" / "scenarios" / "hall_map.yaml")
+    assert grid.resolution == 0.05
+    p = hapf.plan(grid, start_xy=(1.5, 5.0), goal_xy=(12.5, 5.0), method="hybrid")
+    assert p.reached
+    m = p.metrics
+    cells = p.result.metrics
+    assert m["length"] == cells.length and m["min_clearance"] == cells.min_clearance
+    assert m["path_length_m"] == pytest.approx(cells.length * 0.05)
+    assert m["min_clearance_m"] == pytest.approx(cells.min_clearance * 0.05)
+    assert m["mean_clearance_m"] == pytest.approx(cells.mean_clearance * 0.05)
+    # The path's length in metres is also the polyline's through path_xy.
+    steps = np.diff(p.path_xy, axis=0)
+    assert m["path_length_m"] == pytest.approx(np.hypot(steps[:, 0], steps[:, 1]).sum())
+    d = p.to_dict()
+    assert d["metrics"] == m and d["resolution"] == 0.05
+    row = hapf.runs.run(grid, None, None, "hybrid", start_xy=(1.5, 5.0),
+                        goal_xy=(12.5, 5.0)).row
+    assert row["path_length_m"] == pytest.approx(row["path_length"] * 0.05)
+    assert row["min_clearance_m"] == pytest.approx(row["min_clearance"] * 0.05)

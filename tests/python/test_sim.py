@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -144,7 +145,7 @@ def test_runs_are_deterministic_and_apf_is_reported_as_it_is():
     a = sim.run_episode(scenario, "hybrid+apf")
     b = sim.run_episode(scenario, "hybrid+apf")
     assert a.steps == b.steps and a.obstacles == b.obstacles
-    assert a.metrics["step_ms_median"] > 0
+    assert a.metrics["step_ms_median"] <= a.metrics["step_ms_max"]
     import hapf
 
     try:
@@ -155,8 +156,13 @@ def test_runs_are_deterministic_and_apf_is_reported_as_it_is():
     assert one.steps == a.steps  # any number of threads
     other = sim.run_episode(sim.load_scenario(path, seed=4), "hybrid+apf")
     assert other.obstacles != a.obstacles  # the random walks follow the seed
-    assert sim.run_episode(scenario, "apf").status in ("REACHED", "STUCK", "COLLISION",
-                                                        "TIMEOUT")
+    # The paper's APF stalls among the trees: STUCK, which the recorded steps confirm (net
+    # motion over the last STUCK_SECONDS below the robot's radius, from a recompute).
+    apf = sim.run_episode(scenario, "apf")
+    assert apf.status == "STUCK"
+    window = round(sim.episode.STUCK_SECONDS / scenario.dt)
+    last, before = apf.steps[-1], apf.steps[-1 - window]
+    assert math.hypot(last["x"] - before["x"], last["y"] - before["y"]) < scenario.robot_radius
     assert sim.summarize([a, b])["reached_rate"] == (a.status == "REACHED")
 
 

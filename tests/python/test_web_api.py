@@ -5,6 +5,7 @@ from __future__ import annotations
 import base64
 import concurrent.futures
 import io
+import time
 
 import numpy as np
 import pytest
@@ -64,14 +65,17 @@ def test_maps_lists_the_paper_trap_and_scenario_maps(client):
 
 def test_plan_returns_what_hapf_plan_returns(client):
     body = {"map": "map2", "method": "hybrid", "expanded": True}
+    sent = time.perf_counter()
     r = client.post("/api/plan", json=body).json()
+    round_trip_ms = (time.perf_counter() - sent) * 1000.0
     grid, start, goal = builtin_map("map2")
     want = hapf.plan(grid, start, goal, method="hybrid")
     assert r["status"] == "REACHED"
     np.testing.assert_array_equal(np.array(r["path"]), np.asarray(want.path))
     np.testing.assert_allclose(np.array(r["path_xy"]), want.path_xy)
     assert r["metrics"]["length"] == pytest.approx(want.result.metrics.length)
-    assert r["expansions"] == want.result.expansions and r["time_ms"] > 0
+    assert r["expansions"] == want.result.expansions
+    assert 0.0 < r["time_ms"] <= round_trip_ms  # the planner's time lies within the request's
     bits = np.unpackbits(np.frombuffer(base64.b64decode(r["expanded"]), np.uint8))
     assert bits[: grid.rows * grid.cols].sum() == want.result.expansions
     apf = client.post("/api/plan", json={"map": "map2", "method": "apf"}).json()
@@ -189,7 +193,13 @@ def test_an_oversized_image_is_refused_by_its_cell_count(client):
 def test_simulate_returns_frames_to_the_end(client):
     r = client.post("/api/simulate", json={"scenario": "scenario:corridor_oncoming",
                                            "method": "hybrid+apf"}).json()
-    assert r["status"] in ("REACHED", "COLLISION", "STUCK", "TIMEOUT")
+    # The same episode as the simulator's own run of the shipped scenario.
+    from hapf import sim
+    from hapf.sim.study import SHIPPED
+
+    direct = sim.run_episode(sim.load_scenario(SHIPPED / "corridor_oncoming.yaml"), "hybrid+apf")
+    assert r["status"] == direct.status
+    assert r["metrics"]["steps"] == direct.metrics["steps"]
     assert r["frames"][0]["step"] == 0 and r["frames"][-1]["step"] == r["metrics"]["steps"]
     assert all("obstacles" in f for f in r["frames"])
     assert any(f.get("plan") for f in r["frames"])

@@ -126,9 +126,7 @@ class AStarPlanner {
   // seen. Why one array of nodes and not three arrays: a relaxation reads a neighbour's
   // stamp and g and writes all three, and side by side they share a cache line: each
   // of an expansion's three rows of state spans 1 or 2 lines instead of 3 to 6 (g, stamp
-  // and move apart). BM_AStar/8/1/1 took 0.92 of the three arrays' time, BM_AStarOneShot/1
-  // and /4 0.94 and 0.97 (best of 5, 5 rounds alternating), for 16 bytes a cell instead
-  // of 13 where the search goes.
+  // and move apart), for 16 bytes a cell instead of 13 where the search goes.
   // The nodes come zeroed from zeroed_array, and their pages are committed only where
   // the search goes (astar.cpp says why they may be huge). The open lists are kept
   // between queries too. Why: a search at x4 pushes about a million entries, and open

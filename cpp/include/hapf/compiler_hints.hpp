@@ -4,8 +4,8 @@
 // (the graph's successor loop and the search's relaxation), each pushing onto the open
 // list and evaluating the heuristic. GCC 12's inliner gave up at different points as the
 // loop grew (an out-of-line call per neighbour to the relaxation, to the successor loop
-// or to the heuristic), each 1.05x-1.3x slower on BM_AStarOneShot; forced, the whole
-// expansion is one straight piece of code.
+// or to the heuristic), each measurably slower; forced, the whole expansion is one
+// straight piece of code.
 #pragma once
 
 #if defined(__GNUC__) || defined(__clang__)

@@ -21,7 +21,8 @@ namespace hapf {
 /// The parameters of FieldParams: X(type, name, default, rule, doc) each (params.hpp).
 #define HAPF_FIELD_PARAMS(X)                                                                      \
   X(double, attractive_gain, 0.0025, rules::finite_non_negative,                                  \
-    "xi: steepness of the attractive bowl U_att = xi |x - goal|^2 / 2 (per cell^2).")             \
+    "xi: steepness of the attractive bowl U_att = xi r^2 / 2, r the distance to the goal "     \
+    "(per cell^2).")                                                                              \
   X(double, repulsive_gain, 1000.0, rules::finite_non_negative,                                   \
     "eta: strength of the repulsive barrier U_rep = eta (1/rho - 1/rho0)^2 / 2.")                 \
   X(double, influence_distance, 20.0, rules::positive_or_inf,                                     \

@@ -135,9 +135,7 @@ class GridGraph {
     // Why apart: the four straight cells are read once, before any visit (whose byte
     // stores could alias the occupancy, so the compiler reloads it after each), and serve
     // both their own moves and the corner rule of the diagonals. Unrolled, each move's
-    // offsets are constants. With the forced inlining (compiler_hints.hpp) and the sorted
-    // equal-f bucket (open_list.hpp), BM_AStarOneShot/1 and /4 0.99 and 0.95 of the
-    // unrolled loop below alone (6 rounds of best of 5, the binaries alternating).
+    // offsets are constants.
     if (inner && move_count == 8 && !corner_cutting) {
       const bool straight_free[4] = {occ[id - cols] == 0, occ[id + cols] == 0, occ[id - 1] == 0,
                                      occ[id + 1] == 0};

@@ -6,8 +6,7 @@
 // 37(2):213-223, 1990.
 //
 // Why a radix heap: a repair at x8 holds about 10^5 live entries and as many stale ones,
-// and the pops of a 4-ary heap over them, nine levels deep, were a quarter of the
-// samples of a replan benchmark (perf on BM_UpdateAndReplan/8/0). Within one
+// and the pops of a 4-ary heap over them, nine levels deep, dominate a repair. Within one
 // ComputeShortestPath the keys LPA* expands never decrease (Koenig, Likhachev & Furcy),
 // so nearly every push there is at or above the last popped k1 and costs an append.
 // Why a second heap: pushes below the last popped k1 happen too (an update lowers keys

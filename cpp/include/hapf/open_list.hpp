@@ -64,10 +64,8 @@ void store_item(Item& slot, const Item& e) {
 /// Writes `e` into `slot` one word at a time.
 // Why not a copy of the struct: the entry is built in two registers, and copying it
 // through a const reference spilled it to the stack and reloaded it as one 16-byte word,
-// a load that the two 8-byte stores before it cannot forward. perf annotate put a quarter
-// of an A* search's samples (map 1 at x4) just after those reloads; written word by word,
-// BM_AStarOneShot/4 took 11.6-12.9 ms against 12.1-12.4 ms (and one 15.7) before, in
-// four rounds with the binaries alternating.
+// a load that the two 8-byte stores before it cannot forward (a stall on every push);
+// written word by word, the stores forward.
 inline void store_item(OpenEntry& slot, const OpenEntry& e) {
   slot.tie = e.tie;
   slot.f = e.f;
@@ -231,9 +229,8 @@ class RadixBuckets {
 /// Why sorted and not a heap: in A* every entry pushed at the current f has a larger g
 /// than the entry just popped (an edge costs at least its length), hence a smaller tie key
 /// than every key held, and it goes at the end, or among the few pushed by the same
-/// expansion. On map 1 at x1 (7,771 expansions) the 4,759 pushes moved no key at all; the
-/// 4-ary heap had sifted each of them up to its root and back down. BM_AStarOneShot/1 and
-/// /4 0.87 and 0.85 of the heap's time (6 rounds of best of 5, the binaries alternating).
+/// expansion, so a push moves few keys or none, where a 4-ary heap sifts each one up to
+/// its root and back down.
 /// A push is linear in the keys smaller than it: quadratic at worst, for pushes in
 /// increasing order at one f, which no search here makes.
 class TieStack {
@@ -336,8 +333,7 @@ class RadixHeap {
 /// than that cost plus one never holds two values of floor(f) in one bucket. Why faster than
 /// RadixHeap there: the f of a Dijkstra's entries are all different, so the radix heap
 /// empties a bucket at every pop and moves entries down several times each; here an entry
-/// is written once and sorted once among those of its unit. BM_Navfn (map 1, 6 rounds of
-/// best of 5, the binaries alternating): 0.73x the radix heap's time at x1, 0.90x at x4.
+/// is written once and sorted once among those of its unit.
 class UnitBucketRing {
  public:
   /// A ring of `buckets` buckets: a power of two, at least 2 and above the largest edge cost plus one; throws std::invalid_argument otherwise.

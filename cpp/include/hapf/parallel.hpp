@@ -14,6 +14,15 @@ bool num_threads_automatic();
 /// The threads a pass over `work` items of `grain` each may use (at least 1).
 int num_threads(Index work, Index grain);
 
+/// The contention window, seconds (default 0.02): once a loop finds the pool busy, every
+/// loop runs on its caller's thread for this long. 0 turns the window off. Throws
+/// std::invalid_argument on a negative or non-finite value.
+void set_contention_window(double seconds);
+/// The contention window, seconds.
+double contention_window();
+/// Ends the current contention window at once (tests start from a pool no caller met at).
+void clear_contention();
+
 /// Calls body(begin, end) on disjoint chunks covering [0, n), on up to num_threads threads.
 void parallel_for(Index n, Index grain, const std::function<void(Index, Index)>& body);
 

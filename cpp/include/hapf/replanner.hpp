@@ -152,8 +152,6 @@ class Replanner {
   std::int64_t queued_count_ = 0;  // queued cells: the open list's live entries
   // key_[i] is the key of cell i's live entry, kNotQueued (k1 < 0) when it has none.
   // Why no flag array beside it: a pop's staleness test then reads one array, not two.
-  // In perf annotate the two loads were a quarter of top()'s samples; the step time of
-  // BM_UpdateAndReplan/8/0 moved within this host's noise (9.6-10.7 ms against 10.7-12.1).
   static constexpr Key kNotQueued{-1.0, -1.0};
   bool queued(size_t i) const { return key_[i].k1 >= 0.0; }
   void dequeue(size_t i) {

@@ -1,8 +1,8 @@
 """The methods a simulated robot can use: each acts on its sensed map, one step at a time.
 
 - ``apf``: the paper's Algorithm 1 online: a step down -grad U of the current field.
-- ``apf+<escape>``: APF with one of issue 12's escapes, run ahead from the robot on its
-  current field and followed; run again whenever the map changes.
+- ``apf+<escape>``: APF with one of its escapes (``ApfParams.escape``), run ahead from the
+  robot on its current field and followed; run again whenever the map changes.
 - ``hybrid-replan``: plan_hybrid on the configuration space, followed by pure pursuit,
   replanned from scratch when the path is blocked or every ``replan_every`` steps.
 - ``hybrid-dstar``: the same, with the Replanner (D* Lite) repairing its search whenever

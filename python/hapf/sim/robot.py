@@ -85,8 +85,8 @@ class Robot:
             if command.direction is None:
                 self.state[3:] = 0.0
                 return
-            # Why the direction times (speed * dt), not the arc: issue 14's disc moved so,
-            # and its recorded episodes are pinned bit for bit.
+            # Why the direction times (speed * dt), not the arc: the holonomic disc has
+            # always moved so, and its recorded episodes are pinned bit for bit.
             step = min(command.v, self.spec.max_speed) * dt
             direction = np.asarray(command.direction, dtype=float)
             self.state[:2] = self.state[:2] + direction * step

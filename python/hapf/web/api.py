@@ -225,10 +225,6 @@ def _finite(value: Any) -> Any:
     return value
 
 
-def _metrics(metrics: Any) -> dict[str, Any]:
-    names = ("length", "min_clearance", "mean_clearance", "potential_cost", "smoothness",
-             "collision_free")
-    return {n: _finite(getattr(metrics, n)) for n in names}
 
 
 def _packed(mask: np.ndarray) -> str:
@@ -365,7 +361,7 @@ def plan(body: Any) -> dict[str, Any]:
         "start": list(result.start), "goal": list(result.goal),
         "path": np.asarray(result.path, dtype=float).tolist(),
         "path_xy": np.asarray(result.path_xy, dtype=float).tolist(),
-        "metrics": _metrics(r.metrics) if r is not None else None,
+        "metrics": result.metrics,
         "expansions": getattr(r, "expansions", None) if r is not None else None,
         "iterations": getattr(r, "iterations", None) if r is not None else None,
         "cost": _finite(float(r.cost)) if r is not None and hasattr(r, "cost") else None,

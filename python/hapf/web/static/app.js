@@ -216,11 +216,11 @@ function fmt(v, digits = 2) {
 }
 
 function metricsTable(which, r) {
-  const res = state.map.resolution;
   const m = r.metrics || {};
   const rows = [
-    ["status", r.status], ["length (cells)", fmt(m.length)], ["length (m)", fmt(m.length == null ? null : m.length * res)],
-    ["min clearance (cells)", fmt(m.min_clearance)], ["mean clearance (cells)", fmt(m.mean_clearance)],
+    ["status", r.status], ["length (m)", fmt(m.path_length_m)], ["length (cells)", fmt(m.length)],
+    ["min clearance (m)", fmt(m.min_clearance_m)], ["min clearance (cells)", fmt(m.min_clearance)],
+    ["mean clearance (m)", fmt(m.mean_clearance_m)], ["mean clearance (cells)", fmt(m.mean_clearance)],
     ["potential cost", fmt(m.potential_cost)], ["smoothness", fmt(m.smoothness, 3)],
     ["collision free", fmt(m.collision_free)], ["cost", fmt(r.cost)], ["expansions", fmt(r.expansions)],
     ["iterations", fmt(r.iterations)], ["server time (ms)", fmt(r.time_ms)],
