@@ -24,8 +24,8 @@ import subprocess
 import time
 from pathlib import Path
 
-from hapf.barn import TABLE, parse_worlds, run_barn_benchmark
-from hapf.tables import markdown_table, write_text
+from hapf.experiments.barn import TABLE, parse_worlds, run_barn_benchmark
+from hapf.experiments.tables import markdown_table, write_text
 
 ROOT = Path(__file__).resolve().parents[1]
 METHODS = ("hybrid+apf", "navfn+apf", "navfn+dwa", "hybrid+dwa", "navfn+mppi", "navfn+rpp")

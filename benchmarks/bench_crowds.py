@@ -21,8 +21,8 @@ import os
 import subprocess
 from pathlib import Path
 
-from hapf.crowd_benchmark import TABLE, run_crowd_benchmark
-from hapf.tables import markdown_table, write_text
+from hapf.experiments.crowd_benchmark import TABLE, run_crowd_benchmark
+from hapf.experiments.tables import markdown_table, write_text
 
 ROOT = Path(__file__).resolve().parents[1]
 METHODS = ("hybrid+apf", "navfn+apf", "navfn+dwa", "hybrid+dwa", "navfn+mppi", "navfn+rpp")

@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 import hapf
-from hapf import obstacles
+from hapf.sim import obstacles
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_peers import OUT, problem

@@ -13,7 +13,7 @@ import sys
 import time
 from pathlib import Path
 
-from hapf import movingai_check
+from hapf.experiments import movingai_check
 
 
 def main() -> int:

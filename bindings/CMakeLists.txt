@@ -41,3 +41,8 @@ install(FILES hapf_cpp.pyi DESTINATION .)
 # The shipped simulator scenarios (and the map files beside them), inside the package,
 # so that `hapf study --dynamic` and hapf.sim find them wherever hapf is installed.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/maps/scenarios/ DESTINATION hapf/scenarios)
+# The map files (ROS map_server YAML + PGM, their MovingAI .scen and the trap suite), so
+# that an installed hapf plans on them with no checkout (hapf.maps.catalogue.SHIPPED_MAPS).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/maps/ DESTINATION hapf/map_files
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "*.pgm" PATTERN "*.scen" PATTERN "*.md"
+        PATTERN "scenarios" EXCLUDE)

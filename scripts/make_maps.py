@@ -14,7 +14,8 @@ from pathlib import Path
 import numpy as np
 
 import hapf
-from hapf import maps, trap_maps
+from hapf import maps
+from hapf.maps import traps as trap_maps
 
 
 def scenario_line(name: str, grid: hapf.GridMap, start, goal) -> str:

@@ -39,7 +39,20 @@ done
 "$bin/hapf" simulate tb3_house_walkers --no-animation --out "$work/episode" >/dev/null
 [ -s "$work/episode/summary.json" ] || { echo "wheel_check: no episode summary"; exit 1; }
 
-# 4. The playground's page and the JSON API, over HTTP.
+# 4. The package data: the map files, the page's files, the type stub and marker.
+"$bin/python" - <<'PY'
+from pathlib import Path
+import hapf, hapf_cpp
+from hapf.maps.catalogue import SHIPPED_MAPS
+package = Path(hapf.__file__).parent
+for need in (SHIPPED_MAPS / "narrow.yaml", SHIPPED_MAPS / "narrow.pgm", SHIPPED_MAPS / "map2.scen",
+             package / "web" / "static" / "index.html", package / "py.typed",
+             Path(hapf_cpp.__file__).with_name("hapf_cpp.pyi")):
+    assert need.is_file(), f"wheel_check: {need} is not in the wheel"
+PY
+"$bin/hapf" plan "$("$bin/python" -c 'from hapf.maps.catalogue import SHIPPED_MAPS; print(SHIPPED_MAPS / "narrow.yaml")')" >/dev/null
+
+# 5. The playground's page and the JSON API, over HTTP.
 port=$("$bin/python" -c "import socket; s=socket.socket(); s.bind(('127.0.0.1', 0)); print(s.getsockname()[1])")
 "$bin/hapf" serve --port "$port" >"$work/serve.log" 2>&1 &
 server=$!

@@ -13,8 +13,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Circle
 
-from hapf import barn, sim
-from hapf.worlds import read_world_shapes
+from hapf import sim
+from hapf.experiments import barn
+from hapf.io.worlds import read_world_shapes
 
 # BARN's world 0 and its path file, the repository's test fixture.
 data = Path.cwd().resolve().parents[1] / "tests" / "python" / "data" / "barn"

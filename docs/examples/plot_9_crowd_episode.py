@@ -13,7 +13,8 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
-from hapf import crowd_benchmark, sim
+from hapf import sim
+from hapf.experiments import crowd_benchmark
 
 data = Path.cwd().resolve().parents[1] / "tests" / "python" / "data" / "crowds"
 out = Path(tempfile.mkdtemp())

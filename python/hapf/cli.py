@@ -132,7 +132,7 @@ def _plan_params(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _reproduce(args: argparse.Namespace) -> int:
-    from hapf import reproduction
+    from hapf.experiments import reproduction
 
     for path in reproduction.reproduce(args.out, show_expanded=args.expanded):
         print(path)
@@ -151,7 +151,7 @@ def _plan_options(args: argparse.Namespace) -> dict[str, Any]:
 
 def _write_path(outcome: Any, path: Path) -> None:
     """The path in cells and metres: CSV (row, col, x, y), or JSON (the plan's to_dict)."""
-    from hapf.files import atomic_write
+    from hapf.io.files import atomic_write
 
     plan = outcome.plan
     if path.suffix.lower() == ".json":
@@ -166,7 +166,8 @@ def _write_path(outcome: Any, path: Path) -> None:
 
 
 def _plan(args: argparse.Namespace) -> int:
-    from hapf import maps, runs
+    from hapf import maps
+    from hapf.experiments import runs
 
     grid, start, goal = maps.resolve_map(args.map)
     start = args.start or (None if args.start_xy else start)
@@ -182,10 +183,12 @@ def _plan(args: argparse.Namespace) -> int:
     if args.path_out:
         _write_path(outcome, args.path_out)
     if args.json:
-        row = dict(row, path=np.asarray(plan.path).tolist(), path_xy=plan.path_xy.tolist(),
-                   start_used=list(plan.start), goal_used=list(plan.goal),
-                   start_xy=list(grid.cell_to_world(plan.start)),
-                   goal_xy=list(grid.cell_to_world(plan.goal)))
+        # The run's row, then the plan as Plan.to_dict gives it (start and goal: the cells
+        # planned from and to; requested_start, requested_goal: those asked for), the
+        # cells' world positions, and start_used / goal_used, the names this output had.
+        row = {**row, **plan.to_dict(), "start_xy": list(grid.cell_to_world(plan.start)),
+               "goal_xy": list(grid.cell_to_world(plan.goal)),
+               "start_used": list(plan.start), "goal_used": list(plan.goal)}
         print(json.dumps(row))
     else:
         length = ("-" if row["path_length"] is None else
@@ -246,7 +249,7 @@ def _fields(args: argparse.Namespace) -> int:
 def _scenarios(args: argparse.Namespace) -> int:
     import time
 
-    from hapf import movingai_check
+    from hapf.experiments import movingai_check
 
     scen = Path(args.scen)
     if not scen.is_file():
@@ -267,7 +270,7 @@ def _scenarios(args: argparse.Namespace) -> int:
 
 
 def _sweep(args: argparse.Namespace) -> int:
-    from hapf import sweeps
+    from hapf.experiments import sweeps
 
     grid = dict(args.param or [])
     pairs = list(zip(args.start, args.goal)) if args.start else None
@@ -286,7 +289,7 @@ def _sweep(args: argparse.Namespace) -> int:
 
 
 def _study(args: argparse.Namespace) -> int:
-    from hapf import study
+    from hapf.experiments import study
 
     if args.dynamic:
         from hapf.sim.study import run_dynamic_study
@@ -311,7 +314,7 @@ def _methods(text: str) -> list[str]:
 
 
 def _benchmark_barn(args: argparse.Namespace) -> int:
-    from hapf.barn import run_barn_benchmark
+    from hapf.experiments.barn import run_barn_benchmark
 
     for path in run_barn_benchmark(args.barn_dir, args.out, worlds=args.worlds,
                                    methods=_methods(args.methods), runs=args.runs,
@@ -323,7 +326,7 @@ def _benchmark_barn(args: argparse.Namespace) -> int:
 
 
 def _benchmark_crowds(args: argparse.Namespace) -> int:
-    from hapf.crowd_benchmark import run_crowd_benchmark
+    from hapf.experiments.crowd_benchmark import run_crowd_benchmark
 
     for path in run_crowd_benchmark(args.dataset, args.out, methods=_methods(args.methods),
                                     episodes=args.episodes, seed=args.seed, robot=args.robot,
@@ -390,7 +393,9 @@ def _scenario_file(name: str) -> str:
 
 def build_parser() -> argparse.ArgumentParser:
     """The parser for ``hapf`` and its subcommands."""
-    from hapf import builtin_maps, planners, sweeps
+    from hapf import planners
+    from hapf.experiments import sweeps
+    from hapf.maps import builtin as builtin_maps
 
     parser = _Parser(
         prog="hapf",
@@ -486,7 +491,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="keep the rows an interrupted sweep into --out finished; run the rest")
     p.set_defaults(run=_sweep)
 
-    from hapf import trap_maps
+    from hapf.maps import traps as trap_maps
 
     p = sub.add_parser("study", help="every method on the trap suite: success, quality, figures",
                        epilog=EXAMPLES["study"], formatter_class=fmt,
@@ -537,7 +542,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="each run's steps.csv and summary.json in episodes/<method>/world_N/")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=_benchmark_barn)
-    from hapf.crowd_benchmark import REACTIVE
+    from hapf.experiments.crowd_benchmark import REACTIVE
 
     p = bench.add_parser("crowds", help="a robot across real pedestrians (ETH/UCY)",
                          epilog=EXAMPLES["benchmark crowds"], formatter_class=fmt,

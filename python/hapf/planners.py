@@ -2,7 +2,7 @@
 
 A :class:`Planner` says how to plan once from a map, a start, a goal and a flat dict of
 run parameters (:mod:`hapf.params` names, plus the planner's own options), and how to
-label the run in a table. :func:`hapf.runs.run` looks the method up here and has no
+label the run in a table. :func:`hapf.experiments.runs.run` looks the method up here and has no
 per-method branch.
 """
 

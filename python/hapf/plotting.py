@@ -176,7 +176,7 @@ def save_figure(fig: Figure, path: str | Path, *, dpi: int = 110) -> Path:
 
     import matplotlib.pyplot as plt
 
-    from hapf.files import atomic_write
+    from hapf.io.files import atomic_write
 
     path = Path(path)
     buffer = io.BytesIO()

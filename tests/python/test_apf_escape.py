@@ -9,7 +9,9 @@ import pytest
 
 import hapf
 import hapf_cpp
-from hapf import maps, planners, study, trap_maps
+from hapf import maps, planners
+from hapf.experiments import study
+from hapf.maps import traps as trap_maps
 
 ESCAPES = ("random_walk", "virtual_obstacle", "wall_following", "subgoals")
 

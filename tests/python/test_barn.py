@@ -1,4 +1,4 @@
-"""The BARN benchmark (hapf.barn and ``hapf benchmark barn``): the protocol, the metric
+"""The BARN benchmark (hapf.experiments.barn and ``hapf benchmark barn``): the protocol, the metric
 recomputed from the path file, the outputs, resuming, and saved episodes re-checked for
 collisions against the world's cylinders independently of the simulator."""
 
@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hapf import barn
+from hapf.experiments import barn
 
 DATA = Path(__file__).parent / "data" / "barn"
 

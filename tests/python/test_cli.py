@@ -179,7 +179,7 @@ def test_a_closed_pipe_ends_quietly():
 
 
 def test_sweep_takes_pairs_in_metres(tmp_path):
-    from hapf import sweeps
+    from hapf.experiments import sweeps
 
     tasks = sweeps.sweep_tasks(["open"], ["astar"], pairs_xy=[((10.5, 9.5), (140.5, 89.5))])
     assert (tasks[0].start, tasks[0].goal) == ((90, 10), (10, 140))

@@ -1,4 +1,4 @@
-"""Real crowds: the ETH/UCY reader (hapf.crowds) and the replay motion that puts recorded
+"""Real crowds: the ETH/UCY reader (hapf.io.crowds) and the replay motion that puts recorded
 pedestrians into a scenario."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from hapf import sim
-from hapf.crowds import load_eth_ucy
+from hapf.io.crowds import load_eth_ucy
 from hapf.sim.world import World
 
 SCENARIOS = Path(__file__).resolve().parents[2] / "maps" / "scenarios"
@@ -144,7 +144,7 @@ def _scene(tmp_path: Path) -> Path:
 
 
 def test_episodes_are_drawn_as_the_protocol_says(tmp_path):
-    from hapf.crowd_benchmark import INSET, MIN_CROSSING, draw_episode
+    from hapf.experiments.crowd_benchmark import INSET, MIN_CROSSING, draw_episode
 
     crowd = load_eth_ucy(_scene(tmp_path))
     x0, y0, x1, y1 = crowd.extent()
@@ -171,7 +171,7 @@ def test_episodes_are_drawn_as_the_protocol_says(tmp_path):
 
 def test_separation_and_discomfort_from_a_hand_made_episode():
     import hapf_cpp
-    from hapf.crowd_benchmark import separations
+    from hapf.experiments.crowd_benchmark import separations
 
     class Episode:
         steps: ClassVar = [{"step": 0, "x": 0.0, "y": 0.0, "yaw": 0.0},
@@ -192,7 +192,7 @@ def test_a_benchmark_run_writes_scenarios_that_run_alone(tmp_path):
     import subprocess
     import sys
 
-    from hapf.crowd_benchmark import run_crowd_benchmark
+    from hapf.experiments.crowd_benchmark import run_crowd_benchmark
 
     out = tmp_path / "out"
     written = run_crowd_benchmark(_scene(tmp_path), out, methods=["navfn+dwa"], episodes=2,

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import hapf
-from hapf import obstacles
+from hapf.sim import obstacles
 
 
 def test_updates_match_the_full_transform_and_bad_batches_change_nothing():

@@ -89,7 +89,7 @@ def test_sweep_task_errors():
         experiments.sweep_tasks(["map1"], ["hybrid"], pairs=[((0, 0), (999, 0))])
     with pytest.raises(ValueError, match="unknown parameter"):
         experiments.sweep_tasks(["map1"], ["hybrid"], {"colour": ["red"]})
-    with pytest.raises(ValueError, match="neither a built-in"):
+    with pytest.raises(ValueError, match="neither a shipped map"):
         experiments.sweep_tasks(["no_such_map"], ["hybrid"])
 
 
@@ -126,7 +126,7 @@ def test_a_killed_sweep_resumes_without_redoing_or_duplicating_rows(tmp_path, mo
     import time
 
     from gated_tasks import OPEN
-    from hapf import sweeps
+    from hapf.experiments import sweeps
 
     journal = tmp_path / "rows.jsonl"
     gate = tmp_path / "gate"

@@ -21,7 +21,8 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import hapf
-from hapf import maps, movingai
+from hapf import maps
+from hapf.io import movingai
 
 EXAMPLES = int(os.environ.get("HAPF_FUZZ_EXAMPLES", "2500"))
 FUZZ = settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,

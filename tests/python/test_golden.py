@@ -19,7 +19,8 @@ import numpy as np
 import pytest
 
 import hapf
-from hapf import movingai, movingai_check
+from hapf.experiments import movingai_check
+from hapf.io import movingai
 
 GOLDEN = Path(__file__).resolve().parent / "golden" / "planners.json"
 MOVINGAI_SAMPLE = {"arena2": 6, "den312d": 6, "maze512-1-0": 3, "8room_000": 3}

@@ -5,7 +5,8 @@ import pytest
 from PIL import Image
 
 import hapf
-from hapf import maps, movingai_check
+from hapf import maps
+from hapf.experiments import movingai_check
 
 
 def write_ros(tmp_path, pixels, **meta):
@@ -166,3 +167,25 @@ def test_save_map_refuses_unknown_format(tmp_path):
 def test_unknown_builtin():
     with pytest.raises(ValueError, match="built-in"):
         maps.builtin_map("atlantis")
+
+
+def test_one_catalogue_serves_the_cli_and_the_web_api():
+    from hapf.maps import catalogue
+    from hapf.web import api
+
+    names = catalogue.shipped_names()
+    assert api.map_names() == names
+    assert {"map1", "map2", "trap:u_trap"} <= set(names)
+    assert any(n.startswith("scenario:") for n in names)
+    for name in names:
+        grid, start, goal = maps.resolve_map(name)  # what the CLI takes
+        entry = api._shipped(name)  # what the web API serves
+        assert entry.grid is grid and entry.start == start and entry.goal == goal
+        assert entry.kind == catalogue.map_kind(name)
+        assert grid.is_free(start) and grid.is_free(goal)
+    # A trap map of another seed, and names that are no map.
+    assert maps.resolve_map("trap:u_trap:3")[0].rows > 0
+    with pytest.raises(ValueError, match="not a shipped map"):
+        maps.resolve_map("scenario:nowhere")
+    with pytest.raises(ValueError, match="neither a shipped map"):
+        maps.resolve_map("no_such_map")

@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hapf import movingai, movingai_check
+from hapf.experiments import movingai_check
+from hapf.io import movingai
 
 ROOT = movingai_check.movingai_dir(Path(__file__).resolve().parents[2])
 PAIRS = movingai_check.scenario_files(ROOT) if ROOT.is_dir() else []

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import hapf
-from hapf import runs
+from hapf.experiments import runs
 
 
 def finite(field: np.ndarray) -> np.ndarray:

@@ -10,7 +10,8 @@ import pytest
 
 import hapf
 import hapf_cpp
-from hapf import maps, params, planners, runs, sweeps
+from hapf import maps, params, planners
+from hapf.experiments import runs, sweeps
 
 
 def test_the_registry_holds_the_methods():
@@ -62,20 +63,46 @@ def test_unknown_parameters_and_presets_are_named():
 
 
 def test_the_package_has_no_import_cycle():
-    """The import graph of hapf's modules (module level and inside functions) is acyclic."""
+    """The import graph of hapf's modules (module level and inside functions, subpackages
+    included) is acyclic, uses no moved path, and the file formats (hapf.io) depend on
+    nothing above them."""
     package = Path(hapf.__file__).parent
+    modules = {}
+    for path in package.rglob("*.py"):
+        parts = path.relative_to(package).with_suffix("").parts
+        if parts[-1] == "__init__":
+            parts = parts[:-1]
+        if parts and parts != ("__main__",):
+            modules[".".join(parts)] = path
+
+    def target(dotted: str) -> str | None:
+        while dotted and dotted not in modules:
+            dotted = dotted.rpartition(".")[0]
+        return dotted or None
+
+    def unit(dotted: str) -> str:
+        # The simulator and the web app are one node each, as they have always been
+        # (their modules lean on each other inside); every other module is its own.
+        return dotted.split(".")[0] if dotted.startswith(("sim.", "web.")) else dotted
+
     graph: dict[str, set[str]] = {}
-    for path in package.glob("*.py"):
-        name = path.stem
-        graph[name] = set()
+    for module, path in modules.items():
+        name = unit(module)
+        graph.setdefault(name, set())
         for node in ast.walk(ast.parse(path.read_text())):
-            if isinstance(node, ast.ImportFrom) and node.module:
-                if node.module == "hapf":
-                    graph[name] |= {a.name for a in node.names}
-                elif node.module.startswith("hapf."):
-                    graph[name].add(node.module.split(".")[1])
-    graph.pop("__init__", None)
-    graph.pop("__main__", None)
+            if isinstance(node, ast.ImportFrom) and node.module and (
+                    node.module == "hapf" or node.module.startswith("hapf.")):
+                assert node.module not in hapf.MOVED_MODULES, (name, node.module)
+                inner = node.module[len("hapf."):] if node.module != "hapf" else ""
+                for alias in node.names:
+                    full = f"{inner}.{alias.name}" if inner else alias.name
+                    assert f"hapf.{full}" not in hapf.MOVED_MODULES, (name, full)
+                    dep = full if full in modules else target(inner)
+                    if dep is None:
+                        continue
+                    dep = unit(dep)
+                    if dep != name and not module.startswith(dep + "."):
+                        graph[name].add(dep)
     state: dict[str, int] = {}
 
     def visit(module: str, trail: list[str]) -> None:
@@ -84,10 +111,12 @@ def test_the_package_has_no_import_cycle():
         assert state.get(module) != 1, " -> ".join([*trail, module])
         state[module] = 1
         for dep in sorted(graph.get(module, ())):
-            if dep in graph:
-                visit(dep, [*trail, module])
+            visit(dep, [*trail, module])
         state[module] = 2
 
     for module in sorted(graph):
         visit(module, [])
-    assert "maps" not in graph["movingai"] and "movingai_check" in graph
+    for name, deps in graph.items():
+        if name == "io" or name.startswith("io."):
+            assert not {d for d in deps if not d.startswith("io")}, (name, deps)
+    assert "experiments.movingai_check" in graph and "maps.catalogue" in graph

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import hapf
-import hapf.runs
+import hapf.experiments.runs
 from hapf import planners
 
 S = hapf.PlanStatus
@@ -202,7 +202,7 @@ def test_lengths_come_in_metres_beside_cells_on_a_metric_map():
     assert m["path_length_m"] == pytest.approx(np.hypot(steps[:, 0], steps[:, 1]).sum())
     d = p.to_dict()
     assert d["metrics"] == m and d["resolution"] == 0.05
-    row = hapf.runs.run(grid, None, None, "hybrid", start_xy=(1.5, 5.0),
+    row = hapf.experiments.runs.run(grid, None, None, "hybrid", start_xy=(1.5, 5.0),
                         goal_xy=(12.5, 5.0)).row
     assert row["path_length_m"] == pytest.approx(row["path_length"] * 0.05)
     assert row["min_clearance_m"] == pytest.approx(row["min_clearance"] * 0.05)

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import hapf
-from hapf import ros_maps
+from hapf.io import ros_maps
 
 
 def write_ros_map(folder: Path, pixels: np.ndarray, resolution: float, origin: str) -> Path:

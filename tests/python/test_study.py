@@ -6,8 +6,8 @@ import json
 
 import pytest
 
-from hapf import study
 from hapf.cli import main
+from hapf.experiments import study
 
 
 def test_wilson_interval_known_values():

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 import hapf
-from hapf import maps, trap_maps
+from hapf import maps
+from hapf.maps import traps as trap_maps
 
 
 @pytest.fixture(scope="module")

@@ -16,7 +16,7 @@ pytest.importorskip("httpx")
 from starlette.testclient import TestClient
 
 import hapf
-from hapf.builtin_maps import builtin_map
+from hapf.maps.builtin import builtin_map
 from hapf.web import api, create_app, is_local
 
 

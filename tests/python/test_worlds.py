@@ -14,8 +14,8 @@ import pytest
 
 import hapf
 from hapf import sim
+from hapf.io.worlds import WorldShapes, rasterise_shapes, read_world_shapes
 from hapf.sim.world import World
-from hapf.worlds import WorldShapes, rasterise_shapes, read_world_shapes
 
 DATA = Path(__file__).parent / "data" / "barn"
 SHARED_BARN = Path(os.environ.get("HAPF_SHARED", Path(__file__).resolve().parents[3] / "shared")) \
@@ -107,7 +107,7 @@ def test_turned_boxes_cover_the_cells_they_overlap_and_no_other(seed):
     shapes = WorldShapes(boxes=boxes)
     res, rows, cols = 0.1, 20, 20
     occ = rasterise_shapes(shapes, rows, cols, res, (0.0, 0.0))
-    corners = hapf.worlds.box_corners(boxes)
+    corners = hapf.io.worlds.box_corners(boxes)
     for r in range(rows):
         for c in range(cols):
             x0, y0 = c * res, (rows - 1 - r) * res

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 import hapf_cpp
-from hapf import obstacles as shapes
+from hapf.sim import obstacles as shapes
 from hapf.sim.scenario import ObstacleSpec, Scenario
 from hapf.sim.sensors import Detection
 

@@ -19,14 +19,15 @@ from typing import Any
 import numpy as np
 
 import hapf_cpp
+from hapf.experiments.study import wilson_interval
+from hapf.experiments.tables import markdown_table, write_rows, write_text
+from hapf.maps.catalogue import SHIPPED_SCENARIOS
 from hapf.sim.controllers import METHODS, check_methods
 from hapf.sim.episode import run_episode
 from hapf.sim.scenario import Scenario, load_scenario
-from hapf.study import wilson_interval
-from hapf.tables import markdown_table, write_rows, write_text
 
 #: The shipped scenarios: maps/scenarios/ of the source tree, installed into the package.
-SHIPPED = Path(__file__).resolve().parents[1] / "scenarios"
+SHIPPED = SHIPPED_SCENARIOS
 
 
 def shipped_scenarios() -> list[Path]:
@@ -119,8 +120,8 @@ def run_dynamic_study(out_dir: str | os.PathLike[str], *, seeds: int = 5,
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from hapf.experiments.sweeps import sweep
     from hapf.plotting import save_figure
-    from hapf.sweeps import sweep
 
     methods = check_methods(methods or list(METHODS))
     paths = [str(p) for p in (scenarios or shipped_scenarios())]

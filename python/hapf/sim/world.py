@@ -13,9 +13,9 @@ import math
 import numpy as np
 
 import hapf_cpp
+from hapf.io.worlds import WorldShapes, rasterise_shapes
 from hapf.sim.orca import OrcaCrowd
 from hapf.sim.scenario import ObstacleSpec, Scenario
-from hapf.worlds import WorldShapes, rasterise_shapes
 
 
 class ObstacleState:

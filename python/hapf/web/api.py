@@ -27,9 +27,8 @@ import numpy as np
 
 import hapf_cpp
 from hapf import planners
-from hapf.builtin_maps import BUILTIN_NAMES, builtin_map
+from hapf.maps import catalogue
 from hapf.planning import plan as plan_on
-from hapf.trap_maps import FAMILIES, trap_map
 
 #: The largest request body accepted, in bytes (uploads included).
 MAX_BODY_BYTES = 8 << 20
@@ -68,42 +67,18 @@ class MapEntry:
     goal: Cell | None
 
 
-def _scenario_paths() -> dict[str, Path]:
-    from hapf.sim.study import shipped_scenarios
-
-    try:
-        return {f"scenario:{p.stem}": p for p in shipped_scenarios()}
-    except ValueError:  # a source tree without the installed scenarios: none to offer
-        return {}
-
-
-def _cell_of(grid: hapf_cpp.GridMap, xy: Any) -> Cell:
-    r, c = grid.world_to_cell(float(xy[0]), float(xy[1]))
-    return int(r), int(c)
-
-
-@lru_cache(maxsize=64)
 def _shipped(name: str) -> MapEntry:
-    if name in BUILTIN_NAMES:
-        grid, start, goal = builtin_map(name)
-        kind = "paper" if name in ("map1", "map2") else "teaching"
-        return MapEntry(name, kind, grid, tuple(start), tuple(goal))  # type: ignore[arg-type]
-    if name.startswith("trap:") and name[5:] in FAMILIES:
-        trap = trap_map(name[5:], 0)
-        return MapEntry(name, "trap", trap.grid, tuple(trap.start), tuple(trap.goal))  # type: ignore[arg-type]
-    scenarios = _scenario_paths()
-    if name in scenarios:
-        from hapf.sim import load_scenario
-
-        sc = load_scenario(scenarios[name])
-        return MapEntry(name, "scenario", sc.grid, _cell_of(sc.grid, sc.start),
-                        _cell_of(sc.grid, sc.goal))
-    raise ApiError(404, f"unknown map {name!r}; GET /api/maps lists them")
+    """A shipped map by its catalogue name (:mod:`hapf.maps.catalogue`), never a file."""
+    try:
+        grid, start, goal = catalogue.shipped_map(name)
+    except ValueError:
+        raise ApiError(404, f"unknown map {name!r}; GET /api/maps lists them") from None
+    return MapEntry(name, catalogue.map_kind(name), grid, start, goal)
 
 
 def map_names() -> list[str]:
     """Every shipped map's name: the built-in maps, the trap families, the scenario maps."""
-    return [*BUILTIN_NAMES, *(f"trap:{f}" for f in FAMILIES), *_scenario_paths()]
+    return catalogue.shipped_names()
 
 
 class Uploads:
@@ -357,11 +332,7 @@ def plan(body: Any) -> dict[str, Any]:
     elapsed = time.perf_counter() - t0
     r = result.result
     out: dict[str, Any] = {
-        "status": result.status.name, "method": method,
-        "start": list(result.start), "goal": list(result.goal),
-        "path": np.asarray(result.path, dtype=float).tolist(),
-        "path_xy": np.asarray(result.path_xy, dtype=float).tolist(),
-        "metrics": result.metrics,
+        **result.to_dict(),  # status, method, start, goal, path, path_xy, metrics
         "expansions": getattr(r, "expansions", None) if r is not None else None,
         "iterations": getattr(r, "iterations", None) if r is not None else None,
         "cost": _finite(float(r.cost)) if r is not None and hasattr(r, "cost") else None,
@@ -446,7 +417,7 @@ def simulate(body: Any) -> dict[str, Any]:
 
     body = _object(body)
     _known(body, ("scenario", "method", "seed"), "simulate")
-    scenarios = _scenario_paths()
+    scenarios = catalogue.scenario_files()
     name = body.get("scenario")
     if isinstance(name, str) and not name.startswith("scenario:"):
         name = f"scenario:{name}"  # the bare name as well as the catalog's

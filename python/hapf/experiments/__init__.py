@@ -1,15 +1,14 @@
 """The experiments API in one place: runs, the reproduction, tables and sweeps.
 
-Each concept has its own module (:mod:`hapf.runs`, :mod:`hapf.planners`,
-:mod:`hapf.reproduction`, :mod:`hapf.tables`, :mod:`hapf.sweeps`); this module gathers
+Each concept has its own module (:mod:`hapf.experiments.runs`, :mod:`hapf.planners`,
+:mod:`hapf.experiments.reproduction`, :mod:`hapf.experiments.tables`,
+:mod:`hapf.experiments.sweeps`); this module gathers
 their public names, so that ``from hapf import experiments`` keeps working.
 """
 
 from __future__ import annotations
 
-from hapf.maps import resolve_map
-from hapf.planners import methods, parameters
-from hapf.reproduction import (
+from hapf.experiments.reproduction import (
     PAPER_HYBRID,
     PAPER_RUNS,
     SECOND_HYBRID,
@@ -18,8 +17,8 @@ from hapf.reproduction import (
     reproduce,
     results_markdown,
 )
-from hapf.runs import COLUMNS, Outcome, run, variant_name, yardstick
-from hapf.sweeps import (
+from hapf.experiments.runs import COLUMNS, Outcome, run, variant_name, yardstick
+from hapf.experiments.sweeps import (
     ENGINES,
     Task,
     journal_path,
@@ -32,7 +31,9 @@ from hapf.sweeps import (
     sweep_to_files,
     task_key,
 )
-from hapf.tables import write_rows
+from hapf.experiments.tables import write_rows
+from hapf.maps import resolve_map
+from hapf.planners import methods, parameters
 
 #: Methods a run can use (the planner registry's names).
 METHODS = methods()

@@ -10,8 +10,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from hapf.files import atomic_write
-from hapf.runs import COLUMNS
+from hapf.experiments.runs import COLUMNS
+from hapf.io.files import atomic_write
 
 
 def write_rows(

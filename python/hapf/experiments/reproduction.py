@@ -11,8 +11,8 @@ from pathlib import Path
 from typing import Any
 
 import hapf_cpp
-from hapf.runs import Outcome, run, variant_name, yardstick
-from hapf.tables import markdown_table, write_rows, write_text
+from hapf.experiments.runs import Outcome, run, variant_name, yardstick
+from hapf.experiments.tables import markdown_table, write_rows, write_text
 
 #: The columns of results.md: (heading, row key).
 TABLE_COLUMNS = (

@@ -1,6 +1,6 @@
 """Checking hapf against the Moving AI benchmark: every scenario row's optimal length.
 
-The parser of the benchmark's files is :mod:`hapf.movingai`; this module plans the rows
+The parser of the benchmark's files is :mod:`hapf.io.movingai`; this module plans the rows
 and compares them with the published lengths, within the tolerances the benchmark's
 README gives for each file revision.
 """
@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 
 import hapf_cpp
+from hapf.io.movingai import LAND, WATER, Scenario, read_map_text, read_scenarios
 from hapf.maps import load_map
-from hapf.movingai import LAND, WATER, Scenario, read_map_text, read_scenarios
 
 #: Files whose lengths were printed with 8 decimals from the diagonal 1.414213562 (the
 #: benchmark site's revision); the others are the HOG2 2011 revision (float32, %g or 2 decimals).

@@ -34,9 +34,9 @@ from typing import Any
 
 import numpy as np
 
-from hapf.crowds import Crowd, load_eth_ucy
-from hapf.study import outcome_rates
-from hapf.tables import markdown_table, write_rows, write_text
+from hapf.experiments.study import outcome_rates
+from hapf.experiments.tables import markdown_table, write_rows, write_text
+from hapf.io.crowds import Crowd, load_eth_ucy
 
 #: CrowdNav's robot, as a diff drive: a disc of 0.3 m at 1.0 m/s; the turn rate and the
 #: accelerations are the Jackal preset's (hapf.sim.scenario.PRESETS), close to CrowdNav's
@@ -297,8 +297,8 @@ def run_crowd_benchmark(dataset: str | os.PathLike[str], out_dir: str | os.PathL
     """Every episode x method; writes episodes.csv, rows, summary, results.md and figures
     into ``out_dir`` and returns the files written. A killed run resumes from its
     journal."""
+    from hapf.experiments.sweeps import journaled_sweep
     from hapf.sim.controllers import check_methods
-    from hapf.sweeps import journaled_sweep
 
     methods = check_methods(methods)
     if reactive == "orca":

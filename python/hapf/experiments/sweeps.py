@@ -19,9 +19,9 @@ from typing import Any
 
 import hapf_cpp
 from hapf import planners
+from hapf.experiments.runs import check_params, run, yardstick
+from hapf.experiments.tables import write_rows
 from hapf.maps import resolve_map
-from hapf.runs import check_params, run, yardstick
-from hapf.tables import write_rows
 
 Cell = tuple[int, int]
 

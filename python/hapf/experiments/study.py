@@ -26,9 +26,10 @@ from typing import Any
 import numpy as np
 
 import hapf_cpp
-from hapf import planners, trap_maps
-from hapf.sweeps import Task, sweep
-from hapf.tables import markdown_table, write_rows, write_text
+from hapf import planners
+from hapf.experiments.sweeps import Task, sweep
+from hapf.experiments.tables import markdown_table, write_rows, write_text
+from hapf.maps import traps as trap_maps
 
 #: The method variants of the study: (method, params), every registered planner. APF
 #: and each of its escapes run on the paper's Table 1 fields (its APF setting) and on
@@ -254,7 +255,7 @@ def run_study(
 ) -> list[Path]:
     """Run the study into ``out_dir`` and return the files written.
 
-    ``sweep_options`` go to :func:`hapf.sweeps.sweep` (``workers``, ``engine``,
+    ``sweep_options`` go to :func:`hapf.experiments.sweeps.sweep` (``workers``, ``engine``,
     ``scheduler``, ``progress``).
     """
     out = Path(out_dir)

@@ -1,5 +1,5 @@
 """Map files in and out: ROS map_server YAML + image, plain images, MovingAI ``.map``,
-``.npy``, and ROS bags (:mod:`hapf.ros_maps`).
+``.npy``, and ROS bags (:mod:`hapf.io.ros_maps`).
 
 Every loader returns a :class:`hapf.GridMap` (obstacle = True) in one convention: grid
 row 0 is the image's top row, as numpy and matplotlib show it, and world coordinates are
@@ -12,16 +12,13 @@ Image decoding is Pillow's and YAML parsing PyYAML's; hapf only interprets the v
 from __future__ import annotations
 
 import os
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
 import hapf_cpp
-from hapf import movingai, ros_maps, worlds
-from hapf.builtin_maps import BUILTIN_NAMES, builtin_map
-from hapf.files import atomic_write
-from hapf.trap_maps import trap_map, trap_suite
+from hapf.io import movingai, ros_maps, worlds
+from hapf.io.files import atomic_write
 
 #: What a cell between the ROS free and occupied thresholds becomes.
 UNKNOWN_CHOICES = ros_maps.UNKNOWN_CHOICES
@@ -239,33 +236,4 @@ def _load_ros(path: Path, unknown: str) -> hapf_cpp.GridMap:
         raise ValueError(f"{path}: {error}") from None
 
 
-@lru_cache(maxsize=32)
-def resolve_map(
-    spec: str,
-) -> tuple[hapf_cpp.GridMap, tuple[int, int] | None, tuple[int, int] | None]:
-    """(grid, start, goal) of a built-in name, a trap map ``trap:<family>:<seed>`` or a map
-    file; start and goal come from the map or the first row of a ``.scen`` beside the file
-    (else None)."""
-    if spec in BUILTIN_NAMES:
-        return builtin_map(spec)
-    if spec.startswith("trap:"):
-        _, family, seed = [*spec.split(":"), "0"][:3]
-        if not seed.isdigit():
-            raise ValueError(f"{spec}: a trap map is trap:<family>:<seed>, the seed a number")
-        trap = trap_map(family, int(seed))
-        return trap.grid, trap.start, trap.goal
-    path = Path(spec)
-    if not path.is_file():
-        raise ValueError(f"{spec}: neither a built-in map ({', '.join(BUILTIN_NAMES)}) "
-                         "nor a map file")
-    grid = load_map(path)
-    for scen in (path.with_suffix(".scen"), path.with_name(path.name + ".scen")):
-        if scen.is_file():
-            rows = movingai.read_scenarios(scen)
-            if rows:
-                return grid, rows[0].start, rows[0].goal
-    return grid, None, None
-
-
-__all__ = ["BUILTIN_NAMES", "atomic_write", "builtin_map", "load_costmap", "load_map",
-           "load_scenarios", "resolve_map", "save_map", "trap_suite"]
+__all__ = ["UNKNOWN_CHOICES", "load_costmap", "load_map", "load_scenarios", "save_map"]

@@ -12,7 +12,7 @@ the run's time and OT = L / 2.0 m/s, L the length of the polyline of the start, 
 world's path file (lattice indices mapped to metres as ``x = 0.15 a - 4.575``,
 ``y = 0.15 b + 5.075``) and the goal.
 
-The runs go through the sweep engine (:func:`hapf.sweeps.journaled_sweep`): a progress
+The runs go through the sweep engine (:func:`hapf.experiments.sweeps.journaled_sweep`): a progress
 bar, processes or Dask, and a killed run resumes from its journal.
 """
 
@@ -29,8 +29,8 @@ from typing import Any
 
 import numpy as np
 
-from hapf.study import outcome_rates
-from hapf.tables import markdown_table, write_rows, write_text
+from hapf.experiments.study import outcome_rates
+from hapf.experiments.tables import markdown_table, write_rows, write_text
 
 #: The protocol's start pose (x, y, yaw) and goal, metres and radians.
 START = (-2.25, 3.0, 1.57)
@@ -103,8 +103,8 @@ def barn_metric(success: bool, actual_time: float, ot: float) -> float:
 def barn_scenario(barn_dir: str | os.PathLike[str], world: int, *, seed: int = 0):
     """The simulator's scenario for BARN world ``world`` under the protocol (the grid
     covers the start and the goal too)."""
+    from hapf.io.worlds import load_world
     from hapf.sim.scenario import parse_scenario
-    from hapf.worlds import load_world
 
     path = world_file(barn_dir, world)
     grid = load_world(path, cover=(START[:2], GOAL))
@@ -225,8 +225,8 @@ def run_barn_benchmark(barn_dir: str | os.PathLike[str], out_dir: str | os.PathL
     """Every world x method x run; writes rows, summary, results.md and figures into
     ``out_dir`` and returns the files written. A killed run resumes: the rows already in
     ``out_dir``'s journal are kept."""
+    from hapf.experiments.sweeps import journaled_sweep
     from hapf.sim.controllers import check_methods
-    from hapf.sweeps import journaled_sweep
 
     barn_dir = Path(barn_dir)
     numbers = parse_worlds(worlds) if isinstance(worlds, str) else [int(w) for w in worlds]
@@ -275,8 +275,8 @@ def _figures(barn_dir: Path, out: Path, rows: list[dict[str, Any]],
     from matplotlib.lines import Line2D
     from matplotlib.patches import Circle
 
+    from hapf.io.worlds import read_world_shapes
     from hapf.plotting import save_figure
-    from hapf.worlds import read_world_shapes
 
     written = []
     worlds = sorted({r["world"] for r in rows})
