@@ -149,7 +149,7 @@ void bind_people(py::module_& m) {
       "walking on would come within safe_gap of the robot (edge `radius` metres from its "
       "centre) following it over the horizon; then the (v, w) of a lattice over the window "
       "whose roll-out keeps the widest gap and its centre out of the configuration space "
-      "(distance <= threshold) over its braking distance, nearest the command among equals. "
+      "(distance <= threshold) over the horizon, nearest the command among equals. "
       "Among equal gaps the heading nearest `preferred` (radians: the last evasion's) wins, "
       "else the straightest. Returns (v, w, points, gap, heading): heading is the one "
       "turned to when it evaded, else None.");
