@@ -76,6 +76,16 @@ def _public(name: str) -> list[str]:
     return list(_module(name).__all__) if names is None else names
 
 
+def _description(obj) -> list[str]:
+    """An object's docstring lines, without the signature line pybind11 puts first on a
+    compiled function."""
+    lines = (inspect.getdoc(obj) or "").splitlines()
+    compiled = getattr(obj, "__module__", "") == "hapf_cpp"
+    if callable(obj) and not inspect.isclass(obj) and compiled:
+        lines = lines[1:]
+    return lines
+
+
 def _undocumented() -> list[str]:
     """Every public name of the reference, constants aside, without a docstring of its own."""
     missing = []
@@ -85,11 +95,7 @@ def _undocumented() -> list[str]:
             obj = getattr(module, name)
             if _is_constant(obj):
                 continue  # documented by the comment beside it (autodata)
-            lines = [line for line in (inspect.getdoc(obj) or "").splitlines() if line.strip()]
-            compiled = getattr(obj, "__module__", "") == "hapf_cpp"
-            if callable(obj) and not inspect.isclass(obj) and compiled:
-                lines = lines[1:]  # pybind11's signature line; a description must follow
-            if not lines:
+            if not any(line.strip() for line in _description(obj)):
                 missing.append(f"{mod}.{name}")
     return missing
 
@@ -105,10 +111,7 @@ def _compiled_name(obj) -> str | None:
 def _summary(obj) -> list[str]:
     """The first paragraph of an object's docstring as reST lines (a literal block when it
     is not valid reStructuredText)."""
-    lines = (inspect.getdoc(obj) or "").splitlines()
-    compiled = getattr(obj, "__module__", "") == "hapf_cpp"
-    if callable(obj) and not inspect.isclass(obj) and compiled:
-        lines = lines[1:]  # pybind11's signature
+    lines = _description(obj)
     while lines and not lines[0].strip():
         lines.pop(0)
     paragraph = []
@@ -116,8 +119,7 @@ def _summary(obj) -> list[str]:
         if not line.strip():
             break
         paragraph.append(line)
-    _docstring_as_rst_or_literal(None, "", "", obj, {}, paragraph)
-    return paragraph
+    return _rst_or_literal(paragraph)
 
 
 def _write_reference(app) -> None:
@@ -166,11 +168,12 @@ def _is_constant(obj) -> bool:
     return isinstance(obj, (int, float, str, tuple, dict, list, frozenset)) and not callable(obj)
 
 
-def _docstring_as_rst_or_literal(app, what, name, obj, options, lines) -> None:
-    """A docstring that is not valid reStructuredText (pybind11's and some plain-text ones)
-    is shown as a literal block, so that it is read as written and warns of nothing."""
+def _rst_or_literal(lines: list[str]) -> list[str]:
+    """The lines as they are when they are valid reStructuredText, else as a literal block
+    (pybind11's docstrings and some plain-text ones), so that they read as written and warn
+    of nothing."""
     if not lines:
-        return
+        return lines
     from docutils.core import publish_doctree
     from docutils.utils import Reporter
 
@@ -186,7 +189,13 @@ def _docstring_as_rst_or_literal(app, what, name, obj, options, lines) -> None:
     except Exception:
         problems = [True]
     if problems:
-        lines[:] = ["::", ""] + ["   " + line for line in text.splitlines()] + [""]
+        return ["::", ""] + ["   " + line for line in text.splitlines()] + [""]
+    return lines
+
+
+def _docstring_as_rst_or_literal(app, what, name, obj, options, lines) -> None:
+    """autodoc's hook: every docstring through :func:`_rst_or_literal`."""
+    lines[:] = _rst_or_literal(lines)
 
 
 def _check_entries(app, exception) -> None:

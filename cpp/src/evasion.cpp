@@ -12,37 +12,19 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double distance_at(const FieldView& distance, const GridFrame& g, double x, double y) {
-  const Index r = std::clamp<Index>(static_cast<Index>(std::nearbyint(g.row_of(y))), 0, g.rows - 1);
-  const Index c = std::clamp<Index>(static_cast<Index>(std::nearbyint(g.col_of(x))), 0, g.cols - 1);
-  return distance(r, c);
+  const Cell c = g.nearest_cell(x, y);
+  return distance(c.row, c.col);
 }
 
-// The centre after each dt of `steps`, the velocity moving towards `target` within the
-// window at every step.
-std::vector<Vec2> roll_out(RobotState s, const Twist2& target, double dt, int steps,
-                           const DiffDriveLimits& limits) {
+// The centre after each dt of `steps`, the velocity at every step the one of the window
+// nearest `ask(pose)`; `first` receives the first step's velocity.
+template <typename Ask>
+std::vector<Vec2> roll_out(RobotState s, const Ask& ask, double dt, int steps,
+                           const DiffDriveLimits& limits, Twist2& first) {
   std::vector<Vec2> points;
   points.reserve(static_cast<size_t>(steps));
   for (int k = 0; k < steps; ++k) {
-    s.velocity = clip_to_window(s, target, dt, limits);
-    s.pose = integrate_arc(s.pose, s.velocity, dt);
-    points.push_back({s.pose.x, s.pose.y});
-  }
-  return points;
-}
-
-// The centre after each dt of `steps`, turning towards `heading` (radians) at `gain`
-// times the error and asking `speed`, within the window at every step; `first` receives
-// the first step's velocity.
-std::vector<Vec2> roll_out_heading(RobotState s, double heading, double speed, double gain,
-                                   double dt, int steps, const DiffDriveLimits& limits,
-                                   Twist2& first) {
-  std::vector<Vec2> points;
-  points.reserve(static_cast<size_t>(steps));
-  for (int k = 0; k < steps; ++k) {
-    const double error = wrap_angle(heading - s.pose.yaw);
-    const double w = std::clamp(gain * error, -limits.max_angular_speed, limits.max_angular_speed);
-    s.velocity = clip_to_window(s, {speed, w}, dt, limits);
+    s.velocity = clip_to_window(s, ask(s.pose), dt, limits);
     if (k == 0) first = s.velocity;
     s.pose = integrate_arc(s.pose, s.velocity, dt);
     points.push_back({s.pose.x, s.pose.y});
@@ -100,8 +82,9 @@ EvadedCommand evade_movers(const FieldView& distance, const GridFrame& frame, do
   }
   const int steps = std::max(1, static_cast<int>(std::ceil(params.horizon / dt - 1e-9)));
   EvadedCommand out;
-  out.command = clip_to_window(state, command, dt, limits);
-  out.points = roll_out(state, command, dt, steps, limits);
+  // The command held: the window's nearest to it at every step.
+  out.points = roll_out(state, [&](const Pose2&) { return command; }, dt, steps, limits,
+                        out.command);
   out.gap = mover_gap(out.points, dt, radius, moving, params.patience);
   // 2. The command, when it keeps clear.
   if (moving.empty() || out.gap >= params.safe_gap) return out;
@@ -132,15 +115,21 @@ EvadedCommand evade_movers(const FieldView& distance, const GridFrame& frame, do
       const double offset = (j % 2 == 1 ? 1.0 : -1.0) * kTwoPi * static_cast<double>(half) /
                             static_cast<double>(params.headings);
       Twist2 first;
-      std::vector<Vec2> points = roll_out_heading(state, state.pose.yaw + offset, v,
-                                                  params.heading_gain, dt, steps, limits, first);
+      // Turning towards the heading at heading_gain times the error, at speed v.
+      const double heading = state.pose.yaw + offset;
+      const auto towards = [&](const Pose2& pose) {
+        const double w = std::clamp(params.heading_gain * wrap_angle(heading - pose.yaw),
+                                    -limits.max_angular_speed, limits.max_angular_speed);
+        return Twist2{v, w};
+      };
+      std::vector<Vec2> points = roll_out(state, towards, dt, steps, limits, first);
       if (!statically_clear(points)) continue;
       const double gap = mover_gap(points, dt, radius, moving, params.patience);
       const double cost = std::abs(first.v - command.v) / limits.max_speed +
                           std::abs(first.w - command.w) / (2.0 * limits.max_angular_speed) +
                           (std::isnan(preferred)
                                ? std::abs(offset) / kTwoPi
-                               : std::abs(wrap_angle(state.pose.yaw + offset - preferred)) / (0.5 * kTwoPi));
+                               : std::abs(wrap_angle(heading - preferred)) / (0.5 * kTwoPi));
       const double l = level(gap);
       if (l > best_level || (l == best_level && cost < best_cost)) {
         best_level = l;
@@ -148,7 +137,7 @@ EvadedCommand evade_movers(const FieldView& distance, const GridFrame& frame, do
         best.command = first;
         best.points = std::move(points);
         best.gap = gap;
-        best.heading = wrap_angle(state.pose.yaw + offset);
+        best.heading = wrap_angle(heading);
       }
     }
   }

@@ -10,10 +10,8 @@ namespace {
 
 // The distance at the cell nearest (x, y), clamped to the grid (as the Python nearest()).
 double distance_at(const FieldView& distance, const GridFrame& g, double x, double y) {
-  const double col = g.col_of(x), row = g.row_of(y);
-  const Index r = std::clamp<Index>(static_cast<Index>(std::nearbyint(row)), 0, g.rows - 1);
-  const Index c = std::clamp<Index>(static_cast<Index>(std::nearbyint(col)), 0, g.cols - 1);
-  return distance(r, c);
+  const Cell c = g.nearest_cell(x, y);
+  return distance(c.row, c.col);
 }
 
 // The distance (metres) from (x, y) to the nearest marked cell's centre within `reach`

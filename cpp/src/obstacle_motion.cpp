@@ -78,9 +78,8 @@ bool ObstacleMotion::blocked(const MovingObstacle& o, double x, double y) const 
         extent <= col + 0.5 && col + 0.5 <= static_cast<double>(frame_.cols) - extent)) {
     return true;
   }
-  const Index r = std::clamp<Index>(static_cast<Index>(std::nearbyint(row)), 0, frame_.rows - 1);
-  const Index c = std::clamp<Index>(static_cast<Index>(std::nearbyint(col)), 0, frame_.cols - 1);
-  return distance_(r, c) - 1.42 < extent;
+  const Cell nearest = frame_.nearest_cell(x, y);
+  return distance_(nearest.row, nearest.col) - 1.42 < extent;
 }
 
 void ObstacleMotion::step(double dt, const std::vector<double>& turns) {

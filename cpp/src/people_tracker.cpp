@@ -61,13 +61,16 @@ Background::Background(const GridMap& map) : grown_(map.occupancy()), frame_(map
 }
 
 bool Background::covers(double x, double y) const {
-  const double r = std::floor(static_cast<double>(frame_.rows) - (y - frame_.origin_y) / frame_.resolution);
-  const double c = std::floor((x - frame_.origin_x) / frame_.resolution);
-  if (!(r >= 0.0 && c >= 0.0 && r < static_cast<double>(frame_.rows) &&
-        c < static_cast<double>(frame_.cols))) {
+  // Off the grid (or not finite): not the map's. Checked in cells before the cell is
+  // taken, so that GridFrame::cell_of never meets a point beyond the grid.
+  const double u = (x - frame_.origin_x) / frame_.resolution;
+  const double v = (y - frame_.origin_y) / frame_.resolution;
+  if (!(u >= 0.0 && v >= 0.0 && u < static_cast<double>(frame_.cols) &&
+        v < static_cast<double>(frame_.rows))) {
     return false;
   }
-  return grown_(static_cast<Index>(r), static_cast<Index>(c)) != 0;
+  const Cell cell = frame_.cell_of(x, y);
+  return grown_(cell.row, cell.col) != 0;
 }
 
 void TrackerParams::validate() const {

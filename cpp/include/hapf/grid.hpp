@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -88,6 +89,12 @@ struct GridFrame {
   Cell cell_of(double x, double y) const {
     return {rows - 1 - static_cast<Index>(std::floor((y - origin_y) / resolution)),
             static_cast<Index>(std::floor((x - origin_x) / resolution))};
+  }
+  /// The cell whose centre is nearest world (x, y), clamped to the grid (a point off the
+  /// grid gives the nearest border cell): where a field is read at a point.
+  Cell nearest_cell(double x, double y) const {
+    return {std::clamp<Index>(static_cast<Index>(std::nearbyint(row_of(y))), 0, rows - 1),
+            std::clamp<Index>(static_cast<Index>(std::nearbyint(col_of(x))), 0, cols - 1)};
   }
 };
 
