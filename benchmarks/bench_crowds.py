@@ -9,7 +9,9 @@ The scenes are read from ``$HAPF_CROWDS_DIR``, else ``../shared/benchmarks/crowd
 the checkout; without them the benchmark says so and writes nothing.
 
 Writes benchmarks/results/crowds/<scene>_<mode>/ and benchmarks/results/crowds.md (every
-scene's table, with the date and the commit).
+scene's table, with the date and the commit); ``--out`` and ``--report`` put a longer run
+elsewhere (the full run: ``--episodes 50 --methods hybrid+apf,navfn+dwa,navfn+mppi --out
+benchmarks/results/crowds_full --report benchmarks/results/crowds_full.md``).
 """
 
 from __future__ import annotations
@@ -43,6 +45,8 @@ def main() -> int:
     parser.add_argument("--methods", default=",".join(METHODS))
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "crowds")
+    parser.add_argument("--report", type=Path,
+                        default=ROOT / "benchmarks" / "results" / "crowds.md")
     args = parser.parse_args()
     source = crowds_dir()
     if source is None:
@@ -51,7 +55,8 @@ def main() -> int:
     methods = [m for m in args.methods.split(",") if m]
     commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
                             capture_output=True, text=True).stdout.strip() or "unknown"
-    lines = [f"# Crowds, a short run ({datetime.date.today().isoformat()}, commit {commit})", "",
+    run = "a short run" if args.episodes == 10 else f"{args.episodes} episodes a scene"
+    lines = [f"# Crowds, {run} ({datetime.date.today().isoformat()}, commit {commit})", "",
              f"`benchmarks/bench_crowds.py`: {args.episodes} episodes (seed 0) of each scene, "
              "replayed and with ORCA, every method on the same episodes.", ""]
     for scene, name in SCENES.items():
@@ -62,7 +67,7 @@ def main() -> int:
             summary = json.loads((out / "summary.json").read_text())
             mode = "replayed" if reactive == "none" else "ORCA"
             lines += [f"## {scene}, {mode}", "", *markdown_table(summary, TABLE), ""]
-    path = write_text("\n".join(lines), ROOT / "benchmarks" / "results" / "crowds.md")
+    path = write_text("\n".join(lines), args.report)
     print("\n".join(lines))
     print(path)
     return 0

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from hapf import sim
+from hapf.experiments.crowd_benchmark import collider_age, findings, summarize
 from hapf.io.crowds import load_eth_ucy
 from hapf.sim.world import World
 
@@ -120,6 +121,38 @@ def test_a_replayed_pedestrian_is_seen_recorded_and_collided_with():
     # disc's edge reaches its side, y = 5 - 0.165 - 0.3: at 4.535 m, t = 0.5 + 1.535 / 4.
     hit = 0.5 + (5.0 - 0.165 - 0.3 - 3.0) / 4.0
     assert episode.metrics["duration"] == pytest.approx(math.ceil(hit / 0.1) * 0.1)
+    # It had been in the scene from its first sample (0.5 s) to the contact (0.9 s).
+    assert collider_age(episode, scenario) == pytest.approx(0.4)
+
+
+def test_the_collider_age_counts_from_the_start_for_one_there_already():
+    # The same walk, begun 1 s before the episode: at y = 3.0 when it starts, hit at 0.4 s.
+    scenario = _scenario([[-1.0, 1.5, -1.0], [1.5, 1.5, 9.0]])
+    simulation = sim.Simulation(scenario, None)
+    while not simulation.done:
+        simulation.step(sim.Command(v=0.0, w=0.0))
+    episode = simulation.episode()
+    assert episode.metrics["status"] == "COLLISION"
+    assert collider_age(episode, scenario) == pytest.approx(0.4)
+    # An episode that ends otherwise has no collider.
+    clear = _scenario([[0.0, 10.0, 9.0], [1.0, 10.0, 9.5]], time_limit=0.5)
+    simulation = sim.Simulation(clear, None)
+    while not simulation.done:
+        simulation.step(sim.Command(v=0.0, w=0.0))
+    assert collider_age(simulation.episode(), clear) is None
+
+
+def test_sudden_collisions_are_counted_and_said():
+    rows = [{"method": "m", "status": s, "time": 10.0, "path_length": 9.0,
+             "min_separation": 0.1, "discomfort": 0.0, "collider_age": age}
+            for s, age in (("REACHED", None), ("COLLISION", 0.4), ("COLLISION", 0.999),
+                           ("COLLISION", 1.0), ("TIMEOUT", None))]
+    summary = summarize(rows)
+    assert summary[0]["sudden_collision_rate"] == pytest.approx(2 / 5)
+    assert summary[0]["collision_rate"] == pytest.approx(3 / 5)
+    said = findings(summary)
+    assert "2 of m's 3 collisions were with a pedestrian who had been in the scene less " \
+           "than 1 s" in " ".join(said)
 
 
 def test_bad_replays_are_refused_by_name():

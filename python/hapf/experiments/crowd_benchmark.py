@@ -19,7 +19,9 @@ Metrics, as CrowdNav and SocNavBench report them: the success, collision and tim
 (a run that stopped short without a collision is a timeout; they sum to the episodes) with
 Wilson intervals; time to goal and path length over the successes; the minimum
 separation (the least gap between the robot's edge and a pedestrian's); and the
-discomfort frequency, the share of steps whose gap is below 0.2 m.
+discomfort frequency, the share of steps whose gap is below 0.2 m. Beside them, how long
+the pedestrian hit had been in the scene at the contact (``collider_age``), and the share
+of episodes that end in a *sudden* collision, with one there less than ``SUDDEN`` seconds.
 """
 
 from __future__ import annotations
@@ -62,9 +64,16 @@ TIME_FACTOR = 3.0
 MIN_TIME_LIMIT = 25.0
 #: The grid's resolution, metres.
 RESOLUTION = 0.05
+#: Seconds: a collision is *sudden* when the pedestrian hit had been in the scene less than
+#: this at the contact: about what tracking a person (three scans, 0.3 s) and turning aside
+#: take. Why it is reported: a replayed pedestrian appears at its first sample, and the
+#: recordings start a track wherever the camera first saw the person (a door, the edge of
+#: the view), so some appear beside the robot.
+SUDDEN = 1.0
 REACTIVE = ("none", "orca")
 ROW_COLUMNS = ("episode", "t0", "start_x", "start_y", "goal_x", "goal_y", "status", "method",
-               "time", "path_length", "min_separation", "discomfort", "pedestrians")
+               "time", "path_length", "min_separation", "discomfort", "collider_age",
+               "pedestrians")
 
 
 def draw_episode(crowd: Crowd, seed: int, k: int, robot_radius: float,
@@ -227,6 +236,28 @@ def separations(episode: Any, footprint: Any) -> np.ndarray:
     return np.array(gaps, dtype=float)
 
 
+def collider_age(episode: Any, scenario: Any) -> float | None:
+    """Seconds the pedestrian the robot collided with had been in the scene at the contact:
+    since its appearance (a replay's first sample, an ORCA walker's start time), or since
+    the episode's start when it was there already; None unless the episode ended in a
+    collision with a pedestrian. The one hit is the disc nearest the footprint at the last
+    step."""
+    if episode.metrics["status"] != "COLLISION" or not episode.steps:
+        return None
+    last = episode.steps[-1]
+    pose = (last["x"], last["y"], float(last.get("yaw") or 0.0))
+    here = [o for o in episode.obstacles if int(o["step"]) == int(last["step"])]
+    if not here:
+        return None
+    footprint = scenario.robot.shape()
+    hit = min(here, key=lambda o: footprint.clearance_to_disc(pose, (o["x"], o["y"],
+                                                                     o["radius"])))
+    motion = scenario.obstacles[int(hit["id"])].motion
+    appeared = motion.track[0][0] if motion.type == "replay" and motion.track \
+        else motion.start_time
+    return round(float(last["t"]) - max(0.0, float(appeared)), 6)
+
+
 def run_crowd_task(task: tuple[str, str, int, str]) -> dict[str, Any]:
     """One episode's row: (scenario path, method, episode, episodes dir or "") (a sweep
     runner: module level, so that workers import it)."""
@@ -246,7 +277,15 @@ def run_crowd_task(task: tuple[str, str, int, str]) -> dict[str, Any]:
     return {"episode": k, "method": method, "status": m["status"], "time": m["duration"],
             "path_length": m["path_length"],
             "min_separation": float(finite.min()) if len(finite) else None,
-            "discomfort": float(np.mean(gaps < DISCOMFORT)) if len(gaps) else 0.0}
+            "discomfort": float(np.mean(gaps < DISCOMFORT)) if len(gaps) else 0.0,
+            "collider_age": collider_age(episode, scenario)}
+
+
+def is_sudden(row: dict[str, Any]) -> bool:
+    """Whether a row's episode ended in a collision with a pedestrian who had been in the
+    scene less than SUDDEN seconds."""
+    age = row.get("collider_age")
+    return row["status"] == "COLLISION" and age is not None and age < SUDDEN
 
 
 def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -263,6 +302,7 @@ def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
         seps = [r["min_separation"] for r in group if r["min_separation"] is not None]
         row["min_separation"] = min(seps) if seps else None
         row["discomfort"] = statistics.fmean(r["discomfort"] for r in group)
+        row["sudden_collision_rate"] = sum(is_sudden(r) for r in group) / len(group)
         out.append(row)
     return out
 
@@ -271,7 +311,8 @@ TABLE = (("method", "method"), ("episodes", "episodes"), ("success", "success_ra
          ("95 % low", "success_low"), ("95 % high", "success_high"),
          ("collision", "collision_rate"), ("timeout", "timeout_rate"),
          ("time to goal (s)", "time_to_goal"), ("path (m)", "path_length"),
-         ("min separation (m)", "min_separation"), ("discomfort", "discomfort"))
+         ("min separation (m)", "min_separation"), ("discomfort", "discomfort"),
+         ("sudden collision", "sudden_collision_rate"))
 
 
 def findings(summary: Sequence[dict[str, Any]]) -> list[str]:
@@ -281,6 +322,19 @@ def findings(summary: Sequence[dict[str, Any]]) -> list[str]:
            f"{100 * s['success_high']:.1f} %), collides in {100 * s['collision_rate']:.1f} % "
            f"and times out in {100 * s['timeout_rate']:.1f} %; it is within 0.2 m of a "
            f"pedestrian in {100 * s['discomfort']:.1f} % of its steps." for s in summary]
+    hit = False
+    for s in summary:
+        n = round(s["collision_rate"] * s["episodes"])
+        if n:
+            hit = True
+            sudden = round(s["sudden_collision_rate"] * s["episodes"])
+            out.append(f"{sudden} of {s['method']}'s {n} collision{'s' if n != 1 else ''} "
+                       f"{'were' if n != 1 else 'was'} with a pedestrian who had been in the "
+                       f"scene less than {SUDDEN:g} s.")
+    if hit:
+        out.append("A pedestrian appears where its recorded track starts, where the camera "
+                   "first saw the person (a door, the edge of the view), sometimes "
+                   "beside the robot.")
     best = max(summary, key=lambda s: (s["success_rate"], -s["collision_rate"],
                                        -s["discomfort"]))
     out.append(f"The most successful method here is {best['method']}.")
