@@ -206,4 +206,17 @@ std::string repr(const PathMetrics& m);
 /// Python's repr of a float, for __repr__ strings.
 inline std::string float_repr(double x) { return py::repr(py::float_(x)); }
 
+/// Items as an (N, columns) float64 array: `fill(item, row)` writes an item's `columns`
+/// values into its row.
+template <typename T, typename Fill>
+py::array_t<double> rows_array(const std::vector<T>& items, py::ssize_t columns, Fill fill) {
+  py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(items.size()), columns});
+  double* row = out.mutable_data();
+  for (const T& item : items) {
+    fill(item, row);
+    row += columns;
+  }
+  return out;
+}
+
 }  // namespace hapf::py_bind

@@ -31,15 +31,9 @@ ProblemArgs problem_args(const py::handle& distance, const py::handle& state, co
 }
 
 py::array_t<double> poses_array(const std::vector<Pose2>& poses) {
-  py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(poses.size()), 3});
-  auto w = out.mutable_unchecked<2>();
-  for (size_t i = 0; i < poses.size(); ++i) {
-    const auto r = static_cast<py::ssize_t>(i);
-    w(r, 0) = poses[i].x;
-    w(r, 1) = poses[i].y;
-    w(r, 2) = poses[i].yaw;
-  }
-  return out;
+  return rows_array(poses, 3, [](const Pose2& p, double* row) {
+    row[0] = p.x, row[1] = p.y, row[2] = p.yaw;
+  });
 }
 
 // Runs `solve(costmap, problem)` without the GIL on a costmap view of the borrowed distance.

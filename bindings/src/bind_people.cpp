@@ -45,15 +45,9 @@ void bind_people(py::module_& m) {
           if (background != nullptr) b.emplace(*background);
           clusters = scan_clusters(at, r, lidar, params, b ? &*b : nullptr);
         }
-        py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(clusters.size()), 3});
-        auto w = out.mutable_unchecked<2>();
-        for (size_t i = 0; i < clusters.size(); ++i) {
-          const auto k = static_cast<py::ssize_t>(i);
-          w(k, 0) = clusters[i].x;
-          w(k, 1) = clusters[i].y;
-          w(k, 2) = clusters[i].radius;
-        }
-        return out;
+        return rows_array(clusters, 3, [](const ScanCluster& c, double* row) {
+          row[0] = c.x, row[1] = c.y, row[2] = c.radius;
+        });
       },
       py::arg("sensor"), py::arg("ranges"), py::arg("lidar"), py::kw_only(),
       py::arg("params") = TrackerParams{}, py::arg("background") = nullptr,
@@ -88,22 +82,11 @@ void bind_people(py::module_& m) {
       .def(
           "tracks",
           [](const PeopleTracker& tracker) {
-            const std::vector<Track> tracks = tracker.tracks();
-            py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(tracks.size()), 8});
-            auto w = out.mutable_unchecked<2>();
-            for (size_t i = 0; i < tracks.size(); ++i) {
-              const Track& tr = tracks[i];
-              const auto k = static_cast<py::ssize_t>(i);
-              w(k, 0) = static_cast<double>(tr.id);
-              w(k, 1) = tr.x;
-              w(k, 2) = tr.y;
-              w(k, 3) = tr.vx;
-              w(k, 4) = tr.vy;
-              w(k, 5) = tr.radius;
-              w(k, 6) = static_cast<double>(tr.hits);
-              w(k, 7) = static_cast<double>(tr.missed);
-            }
-            return out;
+            return rows_array(tracker.tracks(), 8, [](const Track& t, double* row) {
+              row[0] = static_cast<double>(t.id), row[1] = t.x, row[2] = t.y, row[3] = t.vx,
+              row[4] = t.vy, row[5] = t.radius, row[6] = static_cast<double>(t.hits),
+              row[7] = static_cast<double>(t.missed);
+            });
           },
           "The tracks seen at least min_hits times, predicted to the last update: an (N, 8) "
           "array of id, x, y, vx, vy, radius, hits, missed (metres, m/s).")

@@ -22,26 +22,17 @@ void bind_scene(py::module_& m) {
       .def_property_readonly(
           "discs",
           [](const Scene& s) {
-            py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(s.discs().size()), 3});
-            auto w = out.mutable_unchecked<2>();
-            for (size_t i = 0; i < s.discs().size(); ++i) {
-              const auto k = static_cast<py::ssize_t>(i);
-              w(k, 0) = s.discs()[i].x, w(k, 1) = s.discs()[i].y, w(k, 2) = s.discs()[i].radius;
-            }
-            return out;
+            return rows_array(s.discs(), 3, [](const Disc& d, double* row) {
+              row[0] = d.x, row[1] = d.y, row[2] = d.radius;
+            });
           },
           "(N, 3) discs now.")
       .def_property_readonly(
           "boxes",
           [](const Scene& s) {
-            py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(s.boxes().size()), 4});
-            auto w = out.mutable_unchecked<2>();
-            for (size_t i = 0; i < s.boxes().size(); ++i) {
-              const auto k = static_cast<py::ssize_t>(i);
-              const Box& b = s.boxes()[i];
-              w(k, 0) = b.x, w(k, 1) = b.y, w(k, 2) = b.width, w(k, 3) = b.height;
-            }
-            return out;
+            return rows_array(s.boxes(), 4, [](const Box& b, double* row) {
+              row[0] = b.x, row[1] = b.y, row[2] = b.width, row[3] = b.height;
+            });
           },
           "(M, 4) boxes now.")
       .def(

@@ -80,13 +80,7 @@ inline std::vector<Vec2> to_points(const py::handle& obj, const char* name) {
 
 /// Points as an (N, 2) float64 array.
 inline py::array_t<double> points_array(const std::vector<Vec2>& points) {
-  py::array_t<double> out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(points.size()), 2});
-  auto w = out.mutable_unchecked<2>();
-  for (size_t i = 0; i < points.size(); ++i) {
-    w(static_cast<py::ssize_t>(i), 0) = points[i].x;
-    w(static_cast<py::ssize_t>(i), 1) = points[i].y;
-  }
-  return out;
+  return rows_array(points, 2, [](const Vec2& p, double* row) { row[0] = p.x, row[1] = p.y; });
 }
 
 /// Doubles as a 1-D float64 array.
