@@ -727,6 +727,7 @@ class EvasionParams:
     horizon: float
     safe_gap: float
     patience: float
+    spread: float
     min_mover_speed: float
     speeds: int
     headings: int
@@ -737,6 +738,7 @@ class EvasionParams:
         horizon: float = 2.0,
         safe_gap: float = 0.4,
         patience: float = 0.0,
+        spread: float = 0.2,
         min_mover_speed: float = 0.2,
         speeds: int = 5,
         headings: int = 16,
@@ -766,7 +768,7 @@ class PeopleTracker:
 
 def mover_gap(
     points: npt.ArrayLike, dt: float, radius: float, movers: npt.ArrayLike, *,
-    patience: float = 0.0,
+    patience: float = 0.0, spread: float = 0.0,
 ) -> float: ...
 def evade_movers(
     grid: GridMap,

@@ -94,17 +94,18 @@ void bind_people(py::module_& m) {
       .def_property_readonly("params", &PeopleTracker::params, "The parameters.");
   m.def(
       "mover_gap",
-      [](const py::handle& points, double dt, double radius, const py::handle& movers, double patience) {
+      [](const py::handle& points, double dt, double radius, const py::handle& movers, double patience,
+         double spread) {
         const std::vector<Vec2> p = to_points(points, "points");
         const std::vector<MovingDisc> ms = to_movers(movers);
         py::gil_scoped_release release;
-        return mover_gap(p, dt, radius, ms, patience);
+        return mover_gap(p, dt, radius, ms, patience, spread);
       },
       py::arg("points"), py::arg("dt"), py::arg("radius"), py::arg("movers"), py::kw_only(),
-      py::arg("patience") = 0.0,
+      py::arg("patience") = 0.0, py::arg("spread") = 0.0,
       "The least gap (metres, + patience t at t seconds) between a robot of `radius` whose "
       "centre is at points[k] at (k + 1) dt and the movers ((N, 5): x, y, vx, vy, radius) "
-      "walking on at their velocities; +inf with none.");
+      "walking on at their velocities, each radius grown by spread t; +inf with none.");
   m.def(
       "evade_movers",
       [](const GridMap& grid, const py::handle& distance, double threshold, const py::handle& state,

@@ -11,11 +11,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double distance_at(const FieldView& distance, const GridFrame& g, double x, double y) {
-  const Cell c = g.nearest_cell(x, y);
-  return distance(c.row, c.col);
-}
-
 // The centre after each dt of `steps`, the velocity at every step the one of the window
 // nearest `ask(pose)`; `first` receives the first step's velocity.
 template <typename Ask>
@@ -43,13 +38,13 @@ void EvasionParams::validate() const {
 }
 
 double mover_gap(const std::vector<Vec2>& points, double dt, double radius,
-                 const std::vector<MovingDisc>& movers, double patience) {
+                 const std::vector<MovingDisc>& movers, double patience, double spread) {
   double gap = kInf;
   for (size_t k = 0; k < points.size(); ++k) {
     const double t = static_cast<double>(k + 1) * dt;
     for (const MovingDisc& m : movers) {
       const double d = std::hypot(points[k].x - (m.x + m.vx * t), points[k].y - (m.y + m.vy * t));
-      gap = std::min(gap, d - m.radius - radius + patience * t);
+      gap = std::min(gap, d - (m.radius + spread * t) - radius + patience * t);
     }
   }
   return gap;
@@ -85,18 +80,18 @@ EvadedCommand evade_movers(const FieldView& distance, const GridFrame& frame, do
   // The command held: the window's nearest to it at every step.
   out.points = roll_out(state, [&](const Pose2&) { return command; }, dt, steps, limits,
                         out.command);
-  out.gap = mover_gap(out.points, dt, radius, moving, params.patience);
+  out.gap = mover_gap(out.points, dt, radius, moving, params.patience, params.spread);
   // 2. The command, when it keeps clear.
   if (moving.empty() || out.gap >= params.safe_gap) return out;
   // 3. The lattice's candidates, kept out of the configuration space as the guard keeps.
-  const double here = distance_at(distance, frame, state.pose.x, state.pose.y);
+  const double here = distance_within_grid(distance, frame, state.pose.x, state.pose.y);
   const bool inside = here <= threshold;
   // Why the whole horizon and not the guard's braking distance: a candidate is judged by
   // its gap over the horizon, and one that would run into a wall after the braking
   // distance would be credited with a gap it cannot keep.
   const auto statically_clear = [&](const std::vector<Vec2>& points) {
     for (size_t k = 0; k < points.size(); ++k) {
-      const double d = distance_at(distance, frame, points[k].x, points[k].y);
+      const double d = distance_within_grid(distance, frame, points[k].x, points[k].y);
       if (inside ? (k == 0 && d < here) : d <= threshold) return false;
     }
     return true;
@@ -124,7 +119,7 @@ EvadedCommand evade_movers(const FieldView& distance, const GridFrame& frame, do
       };
       std::vector<Vec2> points = roll_out(state, towards, dt, steps, limits, first);
       if (!statically_clear(points)) continue;
-      const double gap = mover_gap(points, dt, radius, moving, params.patience);
+      const double gap = mover_gap(points, dt, radius, moving, params.patience, params.spread);
       const double cost = std::abs(first.v - command.v) / limits.max_speed +
                           std::abs(first.w - command.w) / (2.0 * limits.max_angular_speed) +
                           (std::isnan(preferred)

@@ -8,12 +8,6 @@
 namespace hapf {
 namespace {
 
-// The distance at the cell nearest (x, y), clamped to the grid (as the Python nearest()).
-double distance_at(const FieldView& distance, const GridFrame& g, double x, double y) {
-  const Cell c = g.nearest_cell(x, y);
-  return distance(c.row, c.col);
-}
-
 // The distance (metres) from (x, y) to the nearest marked cell's centre within `reach`
 // metres, or `reach` when none is.
 double mark_distance(const ObstacleLayer& layer, std::int64_t age, const GridFrame& g, double x,
@@ -49,7 +43,7 @@ GuardedCommand guard_command(const FieldView& distance, const GridFrame& frame, 
   if (!(mark_speed >= 0.0) || !(radius >= 0.0)) {
     throw std::invalid_argument("guard_command: radius and mark_speed must be >= 0");
   }
-  const double here = distance_at(distance, frame, state.pose.x, state.pose.y);
+  const double here = distance_within_grid(distance, frame, state.pose.x, state.pose.y);
   const bool inside = here <= threshold;
   // The marks' margin over the longest horizon (the command at full speed), and how near
   // they are now.
@@ -86,7 +80,7 @@ GuardedCommand guard_command(const FieldView& distance, const GridFrame& frame, 
     double first_mark = 0.0;
     for (int k = 1; k <= steps; ++k) {
       const Vec2 p = out.points[static_cast<size_t>(k - 1)];
-      const double d = distance_at(distance, frame, p.x, p.y);
+      const double d = distance_within_grid(distance, frame, p.x, p.y);
       if (k == 1) first = d;
       least = std::min(least, d);
       if (moving) {
@@ -122,7 +116,7 @@ GuardedCommand guard_command(const FieldView& distance, const GridFrame& frame, 
       bool clear = true;
       for (int k = 1; k <= steps; ++k) {
         const Vec2 p = points[static_cast<size_t>(k - 1)];
-        const double d = distance_at(distance, frame, p.x, p.y);
+        const double d = distance_within_grid(distance, frame, p.x, p.y);
         clear = clear && (inside ? d >= here || k > 1 : d > threshold);
         nearest = std::min(nearest, nearest_mover(p.x, p.y) - mark_speed * k * dt);
       }

@@ -34,6 +34,10 @@ TEST(MoverGap, HandMadeGapsWithAndWithoutPatience) {
   // A robot moving away at the mover's speed keeps its 2 m.
   EXPECT_DOUBLE_EQ(mover_gap({{-1.0, 0.0}, {-2.0, 0.0}}, 1.0, 0.5, movers, 0.0), 2.0);
   EXPECT_EQ(mover_gap(points, 1.0, 0.5, {}, 0.0), std::numeric_limits<double>::infinity());
+  // Spread 0.1 m/s grows the mover's radius by 0.1 and 0.2: the gaps 0.9 and -0.2.
+  EXPECT_NEAR(mover_gap(points, 1.0, 0.5, movers, 0.0, 0.1), -0.2, 1e-12);
+  // Patience as large as the spread cancels it.
+  EXPECT_NEAR(mover_gap(points, 1.0, 0.5, movers, 0.1, 0.1), 0.0, 1e-12);
 }
 
 TEST(EvadeMovers, TheCommandStandsWithNoMoverNearOrMoving) {
@@ -74,7 +78,7 @@ TEST(EvadeMovers, SwervesFromAHeadOnWalkerAwayFromAWall) {
   EXPECT_LT(out.command.w, 0.0);
   EXPECT_LT(out.heading, 0.0);
   // Its gap is the gap of its own roll-out, wider than going on.
-  EXPECT_DOUBLE_EQ(out.gap, mover_gap(out.points, 0.1, 0.3, walker, 0.0));
+  EXPECT_DOUBLE_EQ(out.gap, mover_gap(out.points, 0.1, 0.3, walker, p.patience, p.spread));
   EXPECT_GT(out.gap, straight_gap + 0.3);
   // Its first step is in the window, and its centre keeps out of the configuration space
   // over the horizon.
@@ -85,6 +89,21 @@ TEST(EvadeMovers, SwervesFromAHeadOnWalkerAwayFromAWall) {
     const Cell c = kFrame.cell_of(out.points[static_cast<size_t>(k)].x, out.points[static_cast<size_t>(k)].y);
     EXPECT_GT(d(c.row, c.col), threshold) << "step " << k;
   }
+}
+
+TEST(EvadeMovers, TheGridsEdgeIsAWall) {
+  // As the wall test, with no wall but the grid's edge 0.6 m to the robot's left (the
+  // world's truth takes the edge for a wall): the swerve is to the right, inside the grid.
+  const GridFrame frame{200, 200, 0.05, -5.0, -9.4};  // y in [-9.4, 0.6]
+  const FieldArray d = distance_transform(test_maps::empty(200, 200));
+  const RobotState s{{0.0, 0.0, 0.0}, {0.5, 0.0}};
+  const std::vector<MovingDisc> walker{{2.5, 0.0, -1.0, 0.0, 0.3}};
+  const double threshold = 0.3 / 0.05;
+  const EvadedCommand out = evade_movers(d, frame, threshold, s, {0.5, 0.0}, 0.1, limits(), 0.3,
+                                         walker, EvasionParams{});
+  ASSERT_TRUE(out.evaded);
+  EXPECT_LT(out.heading, 0.0);
+  for (const Vec2& p : out.points) EXPECT_GT(frame.edge_distance(p.x, p.y), threshold);
 }
 
 TEST(EvadeMovers, APreferredHeadingBreaksASymmetricTie) {

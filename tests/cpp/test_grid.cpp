@@ -54,6 +54,20 @@ TEST(GridMap, WorldConversionIsTheRosMapFrame) {
   EXPECT_THROW(grid.cell_to_world({4, 0}), std::out_of_range);
 }
 
+TEST(GridFrame, EdgeDistanceCountsCellsToTheNearestSide) {
+  // 4 rows x 5 cols of 0.5 m from (-1, 2): x in [-1, 1.5], y in [2, 4].
+  const GridFrame g{4, 5, 0.5, -1.0, 2.0};
+  EXPECT_DOUBLE_EQ(g.edge_distance(-0.5, 3.0), 1.0);   // 0.5 m from the left side
+  EXPECT_DOUBLE_EQ(g.edge_distance(0.25, 3.75), 0.5);  // 0.25 m below the top
+  EXPECT_DOUBLE_EQ(g.edge_distance(0.25, 3.0), 2.0);   // the middle: 1 m from the bottom and top
+  EXPECT_DOUBLE_EQ(g.edge_distance(2.0, 3.0), -1.0);   // 0.5 m off the right side
+  // A read within the grid: the distance field, and no more than the edge.
+  FieldArray distance = FieldArray::Constant(4, 5, 9.0);
+  EXPECT_DOUBLE_EQ(distance_within_grid(distance, g, -0.5, 3.0), 1.0);
+  distance(1, 2) = 0.5;
+  EXPECT_DOUBLE_EQ(distance_within_grid(distance, g, 0.25, 3.25), 0.5);  // cell (1, 2)
+}
+
 TEST(GridMap, RejectsBadConstruction) {
   EXPECT_THROW(GridMap(OccupancyArray(0, 3)), std::invalid_argument);
   EXPECT_THROW(GridMap(OccupancyArray::Zero(2, 2), 0.0), std::invalid_argument);

@@ -198,15 +198,16 @@ TEST(ConfigurationSpace, FollowsTheThresholdInABox) {
 }
 
 TEST(MotionGuard, BrakesBeforeAWallAndGoesWhenClear) {
-  // A wall across x = 2 m of a 0.1 m grid; the configuration space within 3 cells of it.
-  OccupancyArray occ = OccupancyArray::Zero(20, 40);
-  for (Index r = 0; r < 20; ++r) occ(r, 20) = 1;
+  // A wall across x = 2 m of a 0.1 m grid from x = -2 m; the configuration space within
+  // 3 cells of it (and of the grid's edge, a wall too, 3.2 m behind the last robot).
+  OccupancyArray occ = OccupancyArray::Zero(20, 60);
+  for (Index r = 0; r < 20; ++r) occ(r, 40) = 1;
   const FieldArray d = [&] {
-    FieldArray f(20, 40);
-    for (Index r = 0; r < 20; ++r) for (Index c = 0; c < 40; ++c) f(r, c) = std::abs(20.0 - c);
+    FieldArray f(20, 60);
+    for (Index r = 0; r < 20; ++r) for (Index c = 0; c < 60; ++c) f(r, c) = std::abs(40.0 - c);
     return f;
   }();
-  const GridFrame frame{20, 40, 0.1, 0.0, 0.0};
+  const GridFrame frame{20, 60, 0.1, -2.0, 0.0};
   DiffDriveLimits lim;
   lim.max_speed = 1.0;
   lim.max_accel = 10.0;

@@ -144,7 +144,7 @@ def test_the_collider_age_counts_from_the_start_for_one_there_already():
 
 def test_sudden_collisions_are_counted_and_said():
     rows = [{"method": "m", "status": s, "time": 10.0, "path_length": 9.0,
-             "min_separation": 0.1, "discomfort": 0.0, "collider_age": age}
+             "min_separation": 0.1, "discomfort": 0.0, "steps": 100, "collider_age": age}
             for s, age in (("REACHED", None), ("COLLISION", 0.4), ("COLLISION", 0.999),
                            ("COLLISION", 1.0), ("TIMEOUT", None))]
     summary = summarize(rows)
@@ -153,6 +153,16 @@ def test_sudden_collisions_are_counted_and_said():
     said = findings(summary)
     assert "2 of m's 3 collisions were with a pedestrian who had been in the scene less " \
            "than 1 s" in " ".join(said)
+
+
+def test_discomfort_pools_the_steps_of_every_episode_as_crowdnav_does():
+    # 2 of 10 steps close in a collision, 3 of 290 in a success, none of 100: CrowdNav's
+    # frequency is 5 steps in danger of 400, not the mean of the episodes' shares.
+    rows = [{"method": "m", "status": s, "time": n / 10, "path_length": 1.0,
+             "min_separation": 0.1, "discomfort": close / n, "steps": n, "collider_age": None}
+            for s, close, n in (("COLLISION", 2, 10), ("REACHED", 3, 290), ("REACHED", 0, 100))]
+    assert summarize(rows)[0]["discomfort"] == pytest.approx(5 / 400)
+    assert summarize(rows[2:])[0]["discomfort"] == 0.0
 
 
 def test_bad_replays_are_refused_by_name():
@@ -252,6 +262,41 @@ def test_a_benchmark_run_writes_scenarios_that_run_alone(tmp_path):
     assert again.returncode == (0 if saved["status"] == "REACHED" else 1)
 
 
+def _hall_scenario(obstacles: list[dict]) -> sim.Scenario:
+    """A Jackal at 1 m/s standing at (5.5, 5.0) in the hall, a 360-degree lidar, and
+    ``obstacles``."""
+    return sim.parse_scenario({
+        "map": "hall_map.yaml", "robot": {"preset": "jackal", "max_speed": 1.0},
+        "start": [5.5, 5.0, 0.0], "goal": [12.5, 5.0], "dt": 0.1, "time_limit": 30,
+        "sensor": {"type": "lidar", "beams": 90, "fov": 2 * math.pi, "range_min": 0.1,
+                   "range_max": 10.0}, "obstacles": obstacles}, base=SCENARIOS)
+
+
+def test_an_orca_walker_enters_only_once_clear_of_the_robot():
+    from hapf.sim.orca import ENTRY_GAP, OrcaCrowd
+
+    # Due at 0.5 s where the robot stands (0.3 m off its centre): it waits, unmoved,
+    # while the robot stays, and steps in at the first step the robot is ENTRY_GAP clear.
+    door = {"shape": "disc", "radius": 0.3, "position": [5.8, 5.0],
+            "motion": {"type": "orca", "goal": [5.8, 9.0], "speed": 1.0, "start_time": 0.5}}
+    scenario = _hall_scenario([door])
+    world = World(scenario)
+    r = scenario.robot_radius
+    standing = (5.5, 5.0, 0.0, 0.0, r)
+    for _ in range(20):
+        world.move_obstacles(standing)
+        assert not world.present[0]
+    np.testing.assert_allclose(world.positions[0], (5.8, 5.0), atol=1e-6)
+    # Just short of the gap, then just beyond it.
+    near = (5.8 + 0.3 + r + ENTRY_GAP - 0.01, 5.0, 0.0, 0.0, r)
+    world.move_obstacles(near)
+    assert not world.present[0]
+    world.move_obstacles((near[0] + 0.02, *near[1:]))
+    assert world.present[0]
+    with pytest.raises(ValueError, match=r"entry_gap"):
+        OrcaCrowd([], entry_gap=-1.0)
+
+
 def test_orca_walkers_avoid_a_standing_robot_and_leave_at_their_goal():
     # A walker heads through the robot's disc (0.1 m off its centre: ORCA stalls in a
     # perfectly symmetric meeting); with ORCA it goes round it.
@@ -259,11 +304,7 @@ def test_orca_walkers_avoid_a_standing_robot_and_leave_at_their_goal():
                 "motion": {"type": "orca", "goal": [8.0, 5.1], "speed": 1.0}}
     late = {"shape": "disc", "radius": 0.3, "position": [10.0, 8.0],
             "motion": {"type": "orca", "goal": [11.0, 8.0], "speed": 1.0, "start_time": 1.0}}
-    scenario = sim.parse_scenario({
-        "map": "hall_map.yaml", "robot": {"preset": "jackal", "max_speed": 1.0},
-        "start": [5.5, 5.0, 0.0], "goal": [12.5, 5.0], "dt": 0.1, "time_limit": 30,
-        "sensor": {"type": "lidar", "beams": 90, "fov": 2 * math.pi, "range_min": 0.1,
-                   "range_max": 10.0}, "obstacles": [obstacle, late]}, base=SCENARIOS)
+    scenario = _hall_scenario([obstacle, late])
     world = World(scenario)
     assert list(world.present) == [True, False]
     robot = (5.5, 5.0, 0.0, 0.0, scenario.robot_radius)

@@ -63,7 +63,10 @@ def test_the_evasion_swerves_from_a_walker_coming_head_on():
         preferred=-math.pi / 2)
     assert heading is not None and heading < 0 and w < 0
     assert 0.0 <= v <= limits.max_speed
-    assert gap == pytest.approx(hapf_cpp.mover_gap(points, 0.1, 0.3, walker))
+    spread = hapf_cpp.EvasionParams().spread
+    assert gap == pytest.approx(hapf_cpp.mover_gap(points, 0.1, 0.3, walker, spread=spread))
+    # The grown discs narrow the gap by spread t.
+    assert hapf_cpp.mover_gap(points, 0.1, 0.3, walker) > gap
     # Going on, the robot meets the walker.
     _, _, ahead, _, none = hapf_cpp.evade_movers(
         grid, distance, 6.0, state, (0.5, 0.0), 0.1, limits, radius=0.3, movers=walker[:0])

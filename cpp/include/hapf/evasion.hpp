@@ -29,6 +29,9 @@ namespace hapf {
   X(double, patience, 0.0, rules::finite_non_negative,                                    \
     "m/s: a gap t seconds ahead counts as gap + patience t (what is far off in time may "   \
     "yet change).")                                                                         \
+  X(double, spread, 0.2, rules::finite_non_negative,                                       \
+    "m/s: a mover's disc grows by spread t at t seconds ahead (its velocity is an "         \
+    "estimate, and an error in it grows the position's with time).")                       \
   X(double, min_mover_speed, 0.2, rules::finite_non_negative,                              \
     "m/s: a track slower than this stands; the costmap keeps from it.")                     \
   X(std::int64_t, speeds, 5, rules::positive_count,                                        \
@@ -66,9 +69,10 @@ struct EvadedCommand {
 };
 
 /// The least gap (metres, patience added) between a robot of `radius` whose centre is at
-/// `points` after each dt and the movers walking on at their velocities; +inf with none.
+/// `points` after each dt and the movers walking on at their velocities, each mover's
+/// radius grown by spread t; +inf with none.
 double mover_gap(const std::vector<Vec2>& points, double dt, double radius,
-                 const std::vector<MovingDisc>& movers, double patience);
+                 const std::vector<MovingDisc>& movers, double patience, double spread = 0.0);
 
 /// The evasive command for `state` asking `command`, on the belief's `distance` (cells;
 /// the configuration space is distance <= threshold) placed by `frame`, for a robot whose
@@ -79,7 +83,8 @@ double mover_gap(const std::vector<Vec2>& points, double dt, double radius,
 /// 3. else every (speed, heading) of the lattice is rolled out, turning towards the
 ///    heading (heading_gain times the error, within the window) at that speed; one is a
 ///    candidate when its centre keeps out of the configuration space over the horizon
-///    (from inside it, when its first step is no nearer an obstacle);
+///    (the grid's edge a wall, as the world's truth has it: distance_within_grid; from
+///    inside it, when its first step is no nearer an obstacle);
 /// 4. the candidate of the widest gap (capped at safe_gap) wins, the nearest the command
 ///    (|dv| / max_speed + |dw| / (2 max_angular_speed) of its first step, + |heading
 ///    turned| / (2 pi)) among equals, or, given a `preferred` heading (the last

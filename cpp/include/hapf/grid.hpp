@@ -96,7 +96,24 @@ struct GridFrame {
     return {std::clamp<Index>(static_cast<Index>(std::nearbyint(row_of(y))), 0, rows - 1),
             std::clamp<Index>(static_cast<Index>(std::nearbyint(col_of(x))), 0, cols - 1)};
   }
+  /// Cells from world (x, y) to the grid's outer edge, the nearest side; negative off the
+  /// grid.
+  double edge_distance(double x, double y) const {
+    const double c = (x - origin_x) / resolution, r = (y - origin_y) / resolution;
+    return std::min({c, static_cast<double>(cols) - c, r, static_cast<double>(rows) - r});
+  }
 };
+
+/// The obstacle distance (cells) a motion check reads at world (x, y): `distance` at the
+/// nearest cell, and no more than the cells to the grid's edge. Why the edge: the world's
+/// truth takes the map's edge for a wall (footprint_clearance_to_grid), so what a check
+/// finds clear must lie inside it; a clamped read alone finds the border cell's distance
+/// beyond the grid.
+inline double distance_within_grid(const FieldView& distance, const GridFrame& g, double x,
+                                   double y) {
+  const Cell c = g.nearest_cell(x, y);
+  return std::min(distance(c.row, c.col), g.edge_distance(x, y));
+}
 
 /// An occupancy grid with its placement in the world.
 class GridMap {

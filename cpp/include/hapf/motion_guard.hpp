@@ -20,7 +20,8 @@ struct GuardedCommand {
 };
 
 /// The guarded command for `state` asking `command`, on the belief's `distance` (cells;
-/// the configuration space is distance <= threshold) placed by `frame`. The scales 1,
+/// the configuration space is distance <= threshold, the grid's edge a wall:
+/// distance_within_grid) placed by `frame`. The scales 1,
 /// 0.5, 0.25 and 0 of the speed are tried in turn, each clipped to the window. Outside the
 /// configuration space a scale is taken when every predicted cell is out of it; inside it
 /// (an obstacle came close), when the first predicted cell is no nearer an obstacle.

@@ -12,14 +12,15 @@ apart, the robot's edge 1 m clear of every pedestrian's at t0. The pedestrians a
 
 Every episode is written as a scenario (``scenarios/episode_<k>.yaml``, times counted from
 t0, beside the scene's empty map) that ``hapf simulate`` runs alone. The robot is
-CrowdNav's, a disc of 0.3 m at 1.0 m/s (here a diff drive with a Jackal's turn rate and
-accelerations), with a 360-degree lidar, unless another is given.
+CrowdNav's, a disc of 0.3 m at 1.0 m/s forwards or backwards (here a diff drive with a
+Jackal's turn rate and accelerations), with a 360-degree lidar, unless another is given.
 
 Metrics, as CrowdNav and SocNavBench report them: the success, collision and timeout rates
 (a run that stopped short without a collision is a timeout; they sum to the episodes) with
 Wilson intervals; time to goal and path length over the successes; the minimum
 separation (the least gap between the robot's edge and a pedestrian's); and the
-discomfort frequency, the share of steps whose gap is below 0.2 m. Beside them, how long
+discomfort frequency, the share of steps (all the episodes' steps pooled, as CrowdNav
+counts them) whose gap is below 0.2 m. Beside them, how long
 the pedestrian hit had been in the scene at the contact (``collider_age``), and the share
 of episodes that end in a *sudden* collision, with one there less than ``SUDDEN`` seconds.
 """
@@ -40,10 +41,11 @@ from hapf.experiments.study import outcome_rates
 from hapf.experiments.tables import markdown_table, write_rows, write_text
 from hapf.io.crowds import Crowd, load_eth_ucy
 
-#: CrowdNav's robot, as a diff drive: a disc of 0.3 m at 1.0 m/s; the turn rate and the
-#: accelerations are the Jackal preset's (hapf.sim.scenario.PRESETS), close to CrowdNav's
-#: robot that changes velocity at once.
-CROWDNAV_ROBOT = {"model": "diff_drive", "radius": 0.3, "max_speed": 1.0, "min_speed": 0.0,
+#: CrowdNav's robot, as a diff drive: a disc of 0.3 m at 1.0 m/s, forwards or backwards
+#: (CrowdNav's holonomic robot moves at 1.0 m/s in any direction, and a Jackal reverses as
+#: fast as it drives); the turn rate and the accelerations are the Jackal preset's
+#: (hapf.sim.scenario.PRESETS), close to CrowdNav's robot that changes velocity at once.
+CROWDNAV_ROBOT = {"model": "diff_drive", "radius": 0.3, "max_speed": 1.0, "min_speed": -1.0,
                   "max_angular_speed": 4.0, "max_accel": 20.0, "max_decel": 20.0,
                   "max_angular_accel": 25.0}
 #: A 360-degree lidar, one beam a degree, to 10 m.
@@ -72,7 +74,7 @@ RESOLUTION = 0.05
 SUDDEN = 1.0
 REACTIVE = ("none", "orca")
 ROW_COLUMNS = ("episode", "t0", "start_x", "start_y", "goal_x", "goal_y", "status", "method",
-               "time", "path_length", "min_separation", "discomfort", "collider_age",
+               "time", "path_length", "min_separation", "discomfort", "steps", "collider_age",
                "pedestrians")
 
 
@@ -238,7 +240,8 @@ def separations(episode: Any, footprint: Any) -> np.ndarray:
 
 def collider_age(episode: Any, scenario: Any) -> float | None:
     """Seconds the pedestrian the robot collided with had been in the scene at the contact:
-    since its appearance (a replay's first sample, an ORCA walker's start time), or since
+    since its appearance (a replay's first sample; an ORCA walker's first recorded step,
+    which may follow its start time: it waits to enter until clear of the robot), or since
     the episode's start when it was there already; None unless the episode ended in a
     collision with a pedestrian. The one hit is the disc nearest the footprint at the last
     step."""
@@ -253,9 +256,13 @@ def collider_age(episode: Any, scenario: Any) -> float | None:
     hit = min(here, key=lambda o: footprint.clearance_to_disc(pose, (o["x"], o["y"],
                                                                      o["radius"])))
     motion = scenario.obstacles[int(hit["id"])].motion
-    appeared = motion.track[0][0] if motion.type == "replay" and motion.track \
-        else motion.start_time
-    return round(float(last["t"]) - max(0.0, float(appeared)), 6)
+    if motion.type == "replay" and motion.track:
+        appeared = motion.track[0][0]
+    else:
+        first = min(int(o["step"]) for o in episode.obstacles if o["id"] == hit["id"])
+        appeared = next(float(s["t"]) for s in episode.steps if int(s["step"]) == first)
+    # (max: a rounded -0.0 reads 0.0.)
+    return max(0.0, round(float(last["t"]) - max(0.0, float(appeared)), 6))
 
 
 def run_crowd_task(task: tuple[str, str, int, str]) -> dict[str, Any]:
@@ -278,6 +285,7 @@ def run_crowd_task(task: tuple[str, str, int, str]) -> dict[str, Any]:
             "path_length": m["path_length"],
             "min_separation": float(finite.min()) if len(finite) else None,
             "discomfort": float(np.mean(gaps < DISCOMFORT)) if len(gaps) else 0.0,
+            "steps": len(gaps),
             "collider_age": collider_age(episode, scenario)}
 
 
@@ -290,7 +298,10 @@ def is_sudden(row: dict[str, Any]) -> bool:
 
 def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
     """Per method: the rates with Wilson intervals, time and path length over the
-    successes, the least separation and the mean discomfort frequency."""
+    successes, the least separation and the discomfort frequency: the share of all the
+    method's steps (each row's ``discomfort`` times its ``steps``, pooled) whose gap is
+    below DISCOMFORT, as CrowdNav's explorer counts it (steps in danger over the steps of
+    every episode), so that a short episode weighs as its steps do."""
     out = []
     for method in dict.fromkeys(r["method"] for r in rows):
         group = [r for r in rows if r["method"] == method]
@@ -301,7 +312,9 @@ def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
         row["path_length"] = statistics.fmean(r["path_length"] for r in won) if won else None
         seps = [r["min_separation"] for r in group if r["min_separation"] is not None]
         row["min_separation"] = min(seps) if seps else None
-        row["discomfort"] = statistics.fmean(r["discomfort"] for r in group)
+        steps = sum(r["steps"] for r in group)
+        row["discomfort"] = (sum(r["discomfort"] * r["steps"] for r in group) / steps
+                             if steps else 0.0)
         row["sudden_collision_rate"] = sum(is_sudden(r) for r in group) / len(group)
         out.append(row)
     return out

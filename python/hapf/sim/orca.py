@@ -11,12 +11,20 @@ the robot never reads them but through its sensors.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 #: Metres from its goal at which a walker has arrived and leaves.
 ARRIVED = 0.2
+#: Metres: a walker due to enter (at its start time) steps in only once its disc is this
+#: far clear of the robot's, and waits where it is until then. Why: ORCA's guarantees
+#: hold for agents that do not overlap, and a person coming out of a door or round a
+#: corner does not step into a robot standing there; the crowd benchmark's draw keeps the
+#: robot as far from every pedestrian at the start. A walker there from the start is
+#: the scenario's to place.
+ENTRY_GAP = 1.0
 
 
 @dataclass
@@ -40,11 +48,17 @@ def _core():
 
 class OrcaCrowd:
     """The ORCA walkers of a world: ``walkers`` are (obstacle index, start position,
-    goal, speed, radius, start time), metres, m/s and seconds."""
+    goal, speed, radius, start time), metres, m/s and seconds. A walker enters at its
+    start time, or later, once its disc is ``entry_gap`` metres clear of the robot's
+    (ENTRY_GAP); one whose start time is 0 or less is there from the start."""
 
     def __init__(self, walkers: list[tuple[int, tuple[float, float], tuple[float, float],
-                                            float, float, float]]) -> None:
+                                            float, float, float]],
+                 entry_gap: float = ENTRY_GAP) -> None:
+        if not (math.isfinite(entry_gap) and entry_gap >= 0.0):
+            raise ValueError(f"entry_gap: must be finite and >= 0, got {entry_gap!r}")
         core = _core()
+        self.entry_gap = float(entry_gap)
         self._core = core
         self.walkers: list[_Walker] = []
         for index, start, goal, speed, radius, start_time in walkers:
@@ -84,10 +98,21 @@ class OrcaCrowd:
                 b.velocity = np.zeros(2)
         for w in self.walkers:
             # (The clock is a sum of steps' dt: ten steps of 0.1 s are 0.9999999999999999 s.)
-            if not w.present and not w.done and t >= w.start_time - 1e-9:
+            if not w.present and not w.done and t >= w.start_time - 1e-9 \
+                    and self._clear(w, robot):
                 w.present = True
         out = []
         for w in self.walkers:
             p, v = w.behavior.position, w.behavior.velocity
             out.append((w.index, float(p[0]), float(p[1]), float(v[0]), float(v[1]), w.present))
         return out
+
+    def _clear(self, w: _Walker, robot: tuple[float, float, float, float, float] | None
+               ) -> bool:
+        """Whether walker ``w``'s disc, where it would enter, is entry_gap clear of the
+        robot's."""
+        if robot is None:
+            return True
+        b = w.behavior
+        gap = math.dist(b.position, robot[:2]) - b.radius - float(robot[4])
+        return gap >= self.entry_gap

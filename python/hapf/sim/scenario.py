@@ -19,7 +19,8 @@ The format (YAML; world coordinates in metres in the map's ROS frame)::
         # {type: patrol, waypoints: [[x, y], ...], speed: 2}
         # {type: replay, track: [[t, x, y], ...]}  (present from its first sample to its last)
         # {type: orca, goal: [x, y], speed: 1.2, start_time: 0}  (navground's ORCA: avoids
-        #   the others and the robot; appears at start_time, leaves at its goal)
+        #   the others and the robot; appears at start_time, or once 1 m clear of the
+        #   robot, and leaves at its goal)
         # {type: random_walk, speed: 2}
         hidden: false         # true: in the world, not in the robot's first map
 
@@ -121,8 +122,9 @@ class Motion:
     #: to the last.
     track: tuple[tuple[float, float, float], ...] = ()
     #: An ORCA walker's goal (x, y): it appears at ``start_time`` (seconds) where it is
-    #: placed, walks there at ``speed`` avoiding the others and the robot (navground's
-    #: ORCA), and leaves when it arrives.
+    #: placed (or later, once that place is 1 m clear of the robot: hapf.sim.orca's
+    #: ENTRY_GAP), walks there at ``speed`` avoiding the others and the robot
+    #: (navground's ORCA), and leaves when it arrives.
     goal: Point | None = None
     start_time: float = 0.0
 
