@@ -39,6 +39,18 @@ void bind_obstacle_layer(py::module_& m) {
           "One scan from the sensor pose (x, y, yaw) with the beam geometry of `lidar`: clears, "
           "marks, and applies what changed to the DynamicMap `map` in one update (returned). "
           "ValueError before any change when the ranges or the map do not fit.")
+      .def(
+          "clear_beyond",
+          [](ObstacleLayer& layer, DynamicMap& map, const py::handle& point, double reset_distance) {
+            const std::vector<double> p = to_floats(point, "point", 2, "(x, y): metres");
+            py::gil_scoped_release release;
+            return layer.clear_beyond(map, p[0], p[1], reset_distance);
+          },
+          py::arg("map"), py::arg("point"), py::arg("reset_distance"),
+          "Clears every mark whose cell's centre is farther than reset_distance metres from the "
+          "world point (x, y), and applies the cells freed to the DynamicMap `map` in one update "
+          "(returned): Nav2's ClearCostmapExceptRegion. ValueError before any change when the "
+          "map does not fit or the point or the distance is not finite.")
       .def_property_readonly(
           "marks", [](py::object self) { return occupancy_view(self.cast<const ObstacleLayer&>().marks(), self); },
           "Read-only bool view of the cells marked now.")

@@ -5,6 +5,19 @@
 #include <string>
 
 namespace hapf {
+namespace {
+
+// The cells as an (N, 2) list of (row, col), for DynamicMap::update.
+CellList cell_list(const std::vector<Cell>& cells) {
+  CellList out(static_cast<Index>(cells.size()), 2);
+  for (size_t k = 0; k < cells.size(); ++k) {
+    out(static_cast<Index>(k), 0) = cells[k].row;
+    out(static_cast<Index>(k), 1) = cells[k].col;
+  }
+  return out;
+}
+
+}  // namespace
 
 ObstacleLayer::ObstacleLayer(const OccupancyView& static_occupancy, const GridFrame& frame,
                              const ObstacleLayerParams& params)
@@ -114,15 +127,30 @@ MapUpdate ObstacleLayer::update(DynamicMap& map, const Pose2& sensor,
       marked_at_(cell.row, cell.col) = cleared_at[k];  // cleared and marked again: as old as it was
     }
   }
-  const auto to_list = [](const std::vector<Cell>& cells) {
-    CellList out(static_cast<Index>(cells.size()), 2);
-    for (size_t k = 0; k < cells.size(); ++k) {
-      out(static_cast<Index>(k), 0) = cells[k].row;
-      out(static_cast<Index>(k), 1) = cells[k].col;
+  return map.update(cell_list(occupied), cell_list(freed));
+}
+
+MapUpdate ObstacleLayer::clear_beyond(DynamicMap& map, double x, double y, double reset_distance) {
+  if (map.rows() != frame_.rows || map.cols() != frame_.cols) {
+    throw std::invalid_argument("ObstacleLayer.clear_beyond: the map's shape differs from the layer's");
+  }
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    throw std::invalid_argument("ObstacleLayer.clear_beyond: the point must be finite");
+  }
+  if (!(reset_distance >= 0.0) || !std::isfinite(reset_distance)) {
+    throw std::invalid_argument("ObstacleLayer.clear_beyond: reset_distance must be finite and >= 0");
+  }
+  std::vector<Cell> freed;
+  for (Index r = 0; r < frame_.rows; ++r) {
+    for (Index c = 0; c < frame_.cols; ++c) {
+      if (!marks_(r, c)) continue;
+      const WorldPoint p = frame_.centre(r, c);
+      if (std::hypot(p.x - x, p.y - y) <= reset_distance) continue;
+      marks_(r, c) = 0;
+      if (!static_(r, c)) freed.push_back({r, c});
     }
-    return out;
-  };
-  return map.update(to_list(occupied), to_list(freed));
+  }
+  return map.update(CellList(0, 2), cell_list(freed));
 }
 
 }  // namespace hapf

@@ -8,6 +8,14 @@
 namespace hapf {
 namespace {
 
+// Two beams along the same line (a fov of 1e-9 rad): two ranges, one ray.
+LidarParams two_beams_along_one_ray() {
+  LidarParams lidar;
+  lidar.beams = 2;
+  lidar.fov = 1e-9;
+  return lidar;
+}
+
 TEST(ObstacleLayer, MarksHitsAndClearsAlongRays) {
   // 20 x 40 cells of 0.1 m; a static wall in column 35; a person at x = 1.5.
   OccupancyArray stat = OccupancyArray::Zero(20, 40);
@@ -47,9 +55,7 @@ TEST(ObstacleLayer, ClearingStopsAtRaytraceRangeAndInfClearsToIt) {
   const GridFrame g{10, 60, 0.1, 0.0, 0.0};
   ObstacleLayer layer(stat, g);
   DynamicMap map(stat);
-  LidarParams lidar;
-  lidar.beams = 2;
-  lidar.fov = 1e-9;
+  const LidarParams lidar = two_beams_along_one_ray();
   // Mark two cells: one at 1 m and one at 2 m ahead (two scans).
   const Pose2 sensor{0.05, 0.55, 0.0};
   layer.update(map, sensor, {0.95, 0.95}, lidar);
@@ -68,6 +74,37 @@ TEST(ObstacleLayer, ClearingStopsAtRaytraceRangeAndInfClearsToIt) {
   layer.update(map, sensor, {std::numeric_limits<double>::infinity(), 1.45}, lidar);
   EXPECT_TRUE(layer.marks()(4, 15));  // the second beam marks it again
   EXPECT_THROW(layer.update(map, sensor, {1.0}, lidar), std::invalid_argument);
+}
+
+TEST(ObstacleLayer, ClearBeyondFreesOnlyTheMarksFartherThanTheDistance) {
+  // 10 x 60 cells of 0.1 m; a static cell at column 50. Marks at 1 m and 2 m ahead of
+  // a sensor at x = 0.05 (two beams, one scan each), the first kept by a second beam.
+  OccupancyArray stat = OccupancyArray::Zero(10, 60);
+  stat(4, 50) = 1;
+  const GridFrame g{10, 60, 0.1, 0.0, 0.0};
+  ObstacleLayer layer(stat, g);
+  DynamicMap map(stat);
+  const LidarParams lidar = two_beams_along_one_ray();
+  const Pose2 sensor{0.05, 0.55, 0.0};
+  layer.update(map, sensor, {1.95, 0.95}, lidar);  // marks (4, 20) and (4, 10)
+  ASSERT_TRUE(layer.marks()(4, 10) && layer.marks()(4, 20));
+  // Cell (4, 20)'s centre is 2.0 m from the sensor, (4, 10)'s 1.0 m: 1.5 m frees one.
+  EXPECT_THROW(layer.clear_beyond(map, 0.05, 0.55, -1.0), std::invalid_argument);
+  EXPECT_THROW(layer.clear_beyond(map, std::nan(""), 0.55, 1.0), std::invalid_argument);
+  DynamicMap other(OccupancyArray::Zero(5, 5));
+  EXPECT_THROW(layer.clear_beyond(other, 0.05, 0.55, 1.0), std::invalid_argument);
+  EXPECT_TRUE(layer.marks()(4, 20));  // nothing changed on a throw
+  const MapUpdate u = layer.clear_beyond(map, 0.05, 0.55, 1.5);
+  EXPECT_EQ(u.cells_flipped, 1);
+  EXPECT_FALSE(layer.marks()(4, 20));
+  EXPECT_FALSE(map.occupancy()(4, 20));
+  EXPECT_TRUE(layer.marks()(4, 10));
+  EXPECT_TRUE(map.occupancy()(4, 10));
+  // The static map stays, however far.
+  EXPECT_TRUE(map.occupancy()(4, 50));
+  EXPECT_EQ(layer.clear_beyond(map, 0.05, 0.55, 0.0).cells_flipped, 1);
+  EXPECT_FALSE(layer.marks().any());
+  EXPECT_TRUE(map.occupancy()(4, 50));
 }
 
 }  // namespace

@@ -129,3 +129,40 @@ def test_the_guard_gives_way_to_what_walks_but_passes_what_stands():
     # A bin that has stood just there for two seconds: full speed (the map's own check,
     # which keeps the robot off it, sees it far enough).
     assert guarded(lambda k: (2.4, 2.0, 0.2), 20) == 1.0
+
+
+def test_no_plan_clears_the_marks_the_rays_cannot_reach_and_plans_again():
+    import math
+    from pathlib import Path
+
+    from hapf import sim
+
+    scenarios = Path(__file__).resolve().parents[2] / "maps" / "scenarios"
+    scenario = sim.parse_scenario({
+        "map": "hall_map.yaml", "robot": {"preset": "jackal", "max_speed": 1.0},
+        "start": [2.0, 5.0, 0.0], "goal": [12.5, 5.0], "dt": 0.1, "time_limit": 30,
+        "sensor": {"type": "lidar", "beams": 360, "fov": 2 * math.pi, "range_min": 0.1,
+                   "range_max": 10.0}}, base=scenarios)
+    simulation = sim.Simulation(scenario, "hybrid+apf")
+    belief, controller, obs = simulation.belief, simulation.controller, simulation.observation
+    assert controller.path is not None
+    # A ring of marks 0.6 m round the goal (as people standing there left them), 10 m
+    # from the robot, and one 1 m ahead of it: the goal is closed off.
+    lidar = simulation.sensor.params
+    belief.apply_scan((12.5, 5.0, 0.0), np.full(lidar.beams, 0.6), lidar)
+    one_hit = np.where(np.arange(lidar.beams) == lidar.beams // 2, 1.0, math.inf)
+    belief.apply_scan((2.0, 5.0, math.pi), one_hit, lidar)
+    grid = belief.grid
+    xy = grid.cells_to_world(np.argwhere(belief.costmap.marks).astype(float))
+    far = np.hypot(xy[:, 0] - 2.0, xy[:, 1] - 5.0) > 3.0
+    assert far.sum() > 0 and (~far).sum() > 0
+    assert controller._plan_path(obs) is None
+    controller._replan(obs)
+    # The far marks are cleared, the near one stays, and the plan reaches the goal.
+    xy = grid.cells_to_world(np.argwhere(belief.costmap.marks).astype(float))
+    assert len(xy) > 0 and (np.hypot(xy[:, 0] - 2.0, xy[:, 1] - 5.0) <= 3.0).all()
+    assert controller.path is not None
+    end = grid.cells_to_world(controller.path[-1:].astype(float))[0]
+    assert math.dist(end, (12.5, 5.0)) <= grid.resolution
+    # Nothing left to clear: no change.
+    assert not belief.clear_stale_marks(np.array([2.0, 5.0]))

@@ -44,6 +44,15 @@ class ObstacleLayer {
   MapUpdate update(DynamicMap& map, const Pose2& sensor, const std::vector<double>& ranges,
                    const LidarParams& lidar);
 
+  /// Clears every mark whose cell's centre is farther than `reset_distance` metres from
+  /// world (x, y), and applies the cells freed to `map` in one update (returned): Nav2's
+  /// ClearCostmapExceptRegion, the recovery its navigator runs when no plan is found. Why:
+  /// rays clear only within raytrace_max_range, so the marks of people who stood or
+  /// walked by farther off stay, and may close every way to the goal. Throws
+  /// std::invalid_argument when the map is not the layer's shape or (x, y) or the
+  /// distance is not finite (or is negative), before anything changes.
+  MapUpdate clear_beyond(DynamicMap& map, double x, double y, double reset_distance);
+
   /// 1 where a scan's hit is marked now.
   const OccupancyArray& marks() const { return marks_; }
   /// 1 where a mark was made within the last `updates` updates, is still marked, and has no

@@ -351,18 +351,26 @@ class PathFollower(Controller):
         raise NotImplementedError
 
     def _replan(self, obs: Observation) -> None:
+        """Plan from the robot's cell; when no plan is found, clear the marks the scans can
+        no longer reach (:meth:`RobotMap.clear_stale_marks`, Nav2's recovery) and plan once
+        more."""
+        self.path = self._plan_path(obs)
+        if self.path is None and obs.map.clear_stale_marks(obs.position):
+            self.path = self._plan_path(obs)
+        self.index = 0
+
+    def _plan_path(self, obs: Observation) -> np.ndarray | None:
+        """The planned path of cells from the robot's, or None when there is none."""
         belief = obs.map
         start = nearest(belief.to_cell(obs.position), belief.cspace.shape)
         if belief.cspace[start]:
             # Inside the inflated obstacles (one came close): plan from the nearest free cell.
             free = np.argwhere(~belief.cspace)
             if len(free) == 0:
-                self.path = None
-                return
+                return None
             start = tuple(int(v) for v in free[np.argmin(np.abs(free - start).sum(axis=1))])
         r = self._timed(lambda: self._plan(belief, start))
-        self.path = np.asarray(r.path) if r.status == hapf_cpp.PlanStatus.REACHED else None
-        self.index = 0
+        return np.asarray(r.path) if r.status == hapf_cpp.PlanStatus.REACHED else None
 
     def blocked(self, belief: RobotMap) -> bool:
         """True when a cell of the path still ahead is in the configuration space's obstacles."""

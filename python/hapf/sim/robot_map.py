@@ -188,6 +188,22 @@ class RobotMap:
             return True
         return False
 
+    def clear_stale_marks(self, position: np.ndarray) -> bool:
+        """Clear the scans' marks farther from ``position`` (x, y) than the rays clear
+        (raytrace_max_range), as Nav2's navigator clears its costmap when no plan is found
+        (ClearCostmapExceptRegion); True when the map changed. Why: marks out of the rays'
+        reach (people who stood or walked by there) stay until the robot comes near, and
+        may close every way to the goal; what is really there is marked again from 2.5 m
+        (obstacle_max_range). Without a lidar there are no marks: False."""
+        if self.costmap is None:
+            return False
+        update = self.costmap.clear_beyond(self.map, np.asarray(position, float)[:2],
+                                           self.costmap.params.raytrace_max_range)
+        if update.cells_flipped:
+            self._follow_cspace()
+            return True
+        return False
+
     def _follow_cspace(self) -> None:
         """The configuration space, where the map's distance changed since the last time."""
         box = self.map.changed_since(self._version)
