@@ -162,6 +162,7 @@ def test_discomfort_pools_the_steps_of_every_episode_as_crowdnav_does():
              "min_separation": 0.1, "discomfort": close / n, "steps": n, "collider_age": None}
             for s, close, n in (("COLLISION", 2, 10), ("REACHED", 3, 290), ("REACHED", 0, 100))]
     assert summarize(rows)[0]["discomfort"] == pytest.approx(5 / 400)
+    assert summarize(rows)[0]["discomfort_percent"] == pytest.approx(1.25)
     assert summarize(rows[2:])[0]["discomfort"] == 0.0
 
 

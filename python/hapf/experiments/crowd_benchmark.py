@@ -315,6 +315,8 @@ def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
         steps = sum(r["steps"] for r in group)
         row["discomfort"] = (sum(r["discomfort"] * r["steps"] for r in group) / steps
                              if steps else 0.0)
+        # The same in percent, for the tables (a share of 0.003 reads 0.00 at two decimals).
+        row["discomfort_percent"] = 100.0 * row["discomfort"]
         row["sudden_collision_rate"] = sum(is_sudden(r) for r in group) / len(group)
         out.append(row)
     return out
@@ -324,7 +326,8 @@ TABLE = (("method", "method"), ("episodes", "episodes"), ("success", "success_ra
          ("95 % low", "success_low"), ("95 % high", "success_high"),
          ("collision", "collision_rate"), ("timeout", "timeout_rate"),
          ("time to goal (s)", "time_to_goal"), ("path (m)", "path_length"),
-         ("min separation (m)", "min_separation"), ("discomfort", "discomfort"),
+         ("min separation (m)", "min_separation"),
+         ("discomfort (% of steps)", "discomfort_percent"),
          ("sudden collision", "sudden_collision_rate"))
 
 
