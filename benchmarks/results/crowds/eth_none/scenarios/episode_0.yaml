@@ -1,6 +1,6 @@
 # biwi_eth, episode 0 (seed 0, reactive none): t0 = 371.7 s in the recording; times below count from t0.
 map: biwi_eth_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [-1.2645891862085685, -2.17, 1.880489]
 goal: [-5.866022433643125, 12.21]

@@ -1,6 +1,6 @@
 # biwi_eth, episode 2 (seed 0, reactive none): t0 = 79.5 s in the recording; times below count from t0.
 map: biwi_eth_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [1.4030239969910374, -2.17, 1.299562]
 goal: [5.401925937441471, 12.21]

@@ -1,6 +1,6 @@
 # biwi_eth, episode 3 (seed 0, reactive none): t0 = 153.8 s in the recording; times below count from t0.
 map: biwi_eth_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [10.612934323543993, -2.17, 2.216745]
 goal: [-0.2271523227926071, 12.21]

@@ -1,6 +1,6 @@
 # biwi_eth, episode 7 (seed 0, reactive none): t0 = 385.1 s in the recording; times below count from t0.
 map: biwi_eth_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [8.93803356568921, -2.17, 1.539981]
 goal: [9.38129354654318, 12.21]

@@ -1,6 +1,6 @@
 # biwi_eth, episode 8 (seed 0, reactive orca): t0 = 222.3 s in the recording; times below count from t0.
 map: biwi_eth_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [-6.69, 8.987408662843713, -0.420432]
 goal: [13.42, -0.003597274250346061]

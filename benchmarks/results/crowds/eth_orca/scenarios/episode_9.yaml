@@ -1,6 +1,6 @@
 # biwi_eth, episode 9 (seed 0, reactive orca): t0 = 396.4 s in the recording; times below count from t0.
 map: biwi_eth_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [13.42, 1.2112072707290826, 2.649364]
 goal: [-6.69, 11.99527454174091]

@@ -1,6 +1,6 @@
 # biwi_hotel, episode 0 (seed 0, reactive none): t0 = 11.3 s in the recording; times below count from t0.
 map: biwi_hotel_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [1.316985449000144, -9.31, 1.732307]
 goal: [-0.7391944029223263, 3.3099999999999996]

@@ -1,6 +1,6 @@
 # biwi_hotel, episode 9 (seed 0, reactive none): t0 = 457.8 s in the recording; times below count from t0.
 map: biwi_hotel_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [0.9257151601480076, -9.31, 1.387408]
 goal: [3.2663795155597413, 3.3099999999999996]

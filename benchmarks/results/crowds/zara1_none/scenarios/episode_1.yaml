@@ -1,6 +1,6 @@
 # crowds_zara01, episode 1 (seed 0, reactive none): t0 = 19.1 s in the recording; times below count from t0.
 map: crowds_zara01_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [11.7689010895093, 11.3864436051, -1.870063]
 goal: [8.448731484301616, 0.62530411445]

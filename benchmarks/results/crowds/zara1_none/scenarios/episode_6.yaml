@@ -1,6 +1,6 @@
 # crowds_zara01, episode 6 (seed 0, reactive none): t0 = 168.6 s in the recording; times below count from t0.
 map: crowds_zara01_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [14.4805506734, 8.467580750417266, -2.75484]
 goal: [0.860461632318, 2.920602870726488]

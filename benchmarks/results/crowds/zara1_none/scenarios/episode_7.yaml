@@ -1,6 +1,6 @@
 # crowds_zara01, episode 7 (seed 0, reactive none): t0 = 275.9 s in the recording; times below count from t0.
 map: crowds_zara01_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [11.445007067509708, 0.62530411445, 1.542906]
 goal: [11.745217928155128, 11.3864436051]

@@ -1,6 +1,6 @@
 # crowds_zara01, episode 2 (seed 0, reactive orca): t0 = 37.7 s in the recording; times below count from t0.
 map: crowds_zara01_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [6.341700192767094, 0.62530411445, 1.324236]
 goal: [9.050074160717891, 11.3864436051]

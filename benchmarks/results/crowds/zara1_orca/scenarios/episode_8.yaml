@@ -1,6 +1,6 @@
 # crowds_zara01, episode 8 (seed 0, reactive orca): t0 = 151.2 s in the recording; times below count from t0.
 map: crowds_zara01_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [0.860461632318, 8.974847297693941, -0.458837]
 goal: [14.4805506734, 2.246511480563797]

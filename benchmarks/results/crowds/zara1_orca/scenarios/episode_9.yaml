@@ -1,6 +1,6 @@
 # crowds_zara01, episode 9 (seed 0, reactive orca): t0 = 288.9 s in the recording; times below count from t0.
 map: crowds_zara01_map.yaml
-robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: 0.0, max_angular_speed: 4.0, max_accel: 20.0,
+robot: {model: diff_drive, radius: 0.3, max_speed: 1.0, min_speed: -1.0, max_angular_speed: 4.0, max_accel: 20.0,
   max_decel: 20.0, max_angular_accel: 25.0}
 start: [14.4805506734, 3.1555991830950374, 2.606692]
 goal: [0.860461632318, 11.225755802004045]
