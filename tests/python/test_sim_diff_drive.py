@@ -14,7 +14,10 @@ import numpy as np
 import pytest
 
 from hapf import sim
+from hapf.experiments import barn
+from hapf.sim import controllers
 
+BARN = Path(__file__).parent / "data" / "barn"
 SCENARIOS = Path(__file__).resolve().parents[2] / "maps" / "scenarios"
 DIFF_DRIVE = ("tb3_house_walkers", "waffle_doorway_crossing", "jackal_hidden_corner",
               "jackal_crowd_crossing", "jackal_corridor_oncoming")
@@ -82,6 +85,22 @@ def test_hybrid_apf_reaches_every_diff_drive_scenario_without_collision(name):
                             "hybrid+apf")
         assert e.status == "REACHED", (name, seed, e.status)
         assert e.metrics["min_clearance"] > 0.0
+
+
+def test_hybrid_apf_follows_its_path_through_a_door_where_the_push_held_it(monkeypatch):
+    # BARN world 166: at a door 0.75 m wide, the push off the crowded left jamb turns the
+    # heading into the right one, and the guard holds the robot there. Once held for
+    # STANDOFF_SECONDS, the robot follows its path by pure pursuit and gets through.
+    scenario = barn.barn_scenario(BARN, 166)
+    e = sim.run_episode(scenario, "hybrid+apf")
+    assert e.status == "REACHED"
+    assert e.metrics["min_clearance"] > 0.0
+    # Without the pursuit, the same robot stands at the door until it is STUCK.
+    monkeypatch.setattr(controllers, "PURSUE_SECONDS", 0.0)
+    held = sim.run_episode(scenario, "hybrid+apf")
+    assert held.status == "STUCK"
+    last = held.steps[-1]
+    assert math.dist((last["x"], last["y"]), (-1.73, 5.98)) < 0.1
 
 
 def _arc(x, y, yaw, v, w, t):

@@ -78,6 +78,13 @@ MARK_AGE_SECONDS = 1.0
 #: Seconds the guard may hold a local planner's robot still for fresh marks before it
 #: takes them to stand.
 STANDOFF_SECONDS = 2.0
+#: Seconds hybrid+apf on a diff drive follows its path by pure pursuit, without the push,
+#: once the guard has held it still for STANDOFF_SECONDS while it would go.
+PURSUE_SECONDS = 3.0
+#: Cells ahead on the path of that pursuit's carrot. Why so near: in a passage a cell or
+#: two wide, a farther carrot cuts the path's corner into the configuration space, and
+#: the guard holds the robot again.
+PURSUE_LOOKAHEAD = 2.0
 
 
 def summed_push(belief: RobotMap, position: np.ndarray, radius: float) -> np.ndarray:
@@ -391,8 +398,9 @@ class PathFollower(Controller):
         metres = LOOKAHEAD_BASE + LOOKAHEAD_TIME * speed
         return max(LOOKAHEAD, metres / obs.map.resolution)
 
-    def carrot(self, obs: Observation) -> np.ndarray | None:
-        """The path point a lookahead beyond the nearest one ahead (row, col)."""
+    def carrot(self, obs: Observation, lookahead: float | None = None) -> np.ndarray | None:
+        """The path point ``lookahead`` cells (by default :meth:`lookahead`) beyond the
+        nearest one ahead (row, col)."""
         if self.path is None:
             return None
         rc = obs.map.to_cell(obs.position)
@@ -400,7 +408,8 @@ class PathFollower(Controller):
         nearest = self.index + int(np.argmin(np.linalg.norm(window - rc, axis=1)))
         self.index = nearest
         ahead = self.path[nearest:]
-        far = np.linalg.norm(ahead - rc, axis=1) >= self.lookahead(obs)
+        reach = self.lookahead(obs) if lookahead is None else lookahead
+        far = np.linalg.norm(ahead - rc, axis=1) >= reach
         return (ahead[int(np.argmax(far))] if far.any() else ahead[-1]).astype(float)
 
     #: Steps without getting nearer the goal along the path before a global replan.
@@ -467,6 +476,7 @@ class HybridApf(HybridReplan):
             obs.map.cspace_map, self.goal, FIELD_PARAMS)
         self.best = math.inf
         self.since = 0
+        self.pursue_until = -math.inf
 
     def act(self, obs: Observation) -> Command:
         belief = obs.map
@@ -481,6 +491,18 @@ class HybridApf(HybridReplan):
         rc = belief.to_cell(obs.position)
         pull = _unit(target - rc)
         if obs.robot.model == "diff_drive":
+            # APF's local minimum against the guard (Koren and Borenstein, "Potential
+            # Field Methods and Their Inherent Limitations for Mobile Robot Navigation"):
+            # at a door little wider than the robot, the push off the more crowded jamb
+            # turns the heading off the path, and the guard holds the robot still at the
+            # door, the pull and the push unchanged, for as long as it stands there. The
+            # path's cells keep clear of the configuration space, so follow them by pure
+            # pursuit to a carrot PURSUE_LOOKAHEAD cells ahead for PURSUE_SECONDS
+            # (turning on the spot first), then push again.
+            if self.held * obs.dt >= STANDOFF_SECONDS:
+                self.pursue_until = obs.t + PURSUE_SECONDS
+            if obs.t < self.pursue_until:
+                return self.drive(obs, None, carrot=self.carrot(obs, PURSUE_LOOKAHEAD))
             push = summed_push(belief, obs.position, obs.map.radius_cells * belief.resolution)
         else:
             push = _gradient(np.asarray(self.fields.repulsive), rc)
