@@ -1,7 +1,8 @@
 """The simulator's diff-drive robots with a lidar: the scenario format, the shipped
-scenarios' target, and an independent re-check of the saved episodes (footprint
-collisions against the true shapes and the map's cells, the speed limits, and motion on
-arcs along the heading), from the CSV files alone."""
+scenarios' target, a BARN door at which the local APF's push held the robot, and an
+independent re-check of the saved episodes (footprint collisions against the true shapes
+and the map's cells, the speed limits, and motion on arcs along the heading), from the CSV
+files alone."""
 
 from __future__ import annotations
 
