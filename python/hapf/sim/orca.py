@@ -79,15 +79,19 @@ class OrcaCrowd:
         then all move. Returns (index, x, y, vx, vy, present) for each walker."""
         core = self._core
         here = [w for w in self.walkers if w.present]
+        # Each walker as a neighbour, made once a step (every command is computed from the
+        # same instant, so the same ones serve every walker). Why: making them anew for
+        # each walker costs a walker count squared of Python objects a step, most of a
+        # dense scene's time.
+        everyone = [core.Neighbor(w.behavior.position, w.behavior.radius, w.behavior.velocity)
+                    for w in here]
+        if robot is not None:
+            everyone.append(core.Neighbor(np.array(robot[:2], dtype=float), float(robot[4]),
+                                          np.array(robot[2:4], float)))
         commands = []
-        for w in here:
+        for i, w in enumerate(here):
             b = w.behavior
-            neighbours = [core.Neighbor(o.behavior.position, o.behavior.radius,
-                                        o.behavior.velocity) for o in here if o is not w]
-            if robot is not None:
-                neighbours.append(core.Neighbor(np.array(robot[:2], dtype=float),
-                                                float(robot[4]), np.array(robot[2:4], float)))
-            b.environment_state.neighbors = neighbours
+            b.environment_state.neighbors = everyone[:i] + everyone[i + 1:]
             commands.append(np.asarray(b.compute_cmd(dt).velocity, dtype=float))
         for w, v in zip(here, commands):
             b = w.behavior
